@@ -15,7 +15,14 @@ add_test(NAME gmsh_meshes
          COMMAND ${GMSH_PROGRAM} -3 ${TEST_DATA}/box.geo -o ${TEST_BINARY_DATA}/box.msh -v 2)
 add_test(NAME gmsh_bar
          COMMAND ${GMSH_PROGRAM} -3 ${TEST_DATA}/bar.geo -o ${TEST_BINARY_DATA}/bar.msh -v 2)
-set_tests_properties(gmsh_meshes gmsh_bar PROPERTIES FIXTURES_SETUP gmsh_meshes)
+# contact: the sphere starts 50 um above the plate
+add_test(NAME gmsh_sphere_on_plate
+         COMMAND ${GMSH_PROGRAM} -3 -setnumber gap 0.00005 ${TEST_DATA}/sphere_on_plate.geo
+                 -o ${TEST_BINARY_DATA}/sphere_on_plate.msh -v 2)
+add_test(NAME gmsh_projectile_plate
+         COMMAND ${GMSH_PROGRAM} -3 ${TEST_DATA}/projectile_plate.geo -o ${TEST_BINARY_DATA}/projectile_plate.msh -v 2)
+set_tests_properties(gmsh_meshes gmsh_bar gmsh_sphere_on_plate gmsh_projectile_plate PROPERTIES
+                     FIXTURES_SETUP gmsh_meshes)
 
 function(crushable_test_defs target)
   target_compile_definitions(${target} PRIVATE
@@ -28,6 +35,7 @@ add_executable(test_core
   core/test_concrete_model.cpp
   core/test_concrete_parameters.cpp
   core/test_deformation_history.cpp
+  core/test_erosion.cpp
   core/test_gmsh_reader.cpp
   core/test_johnson_cook.cpp
   core/test_metal_parameters.cpp
@@ -47,6 +55,7 @@ add_executable(test_lammps
   lammps/lammps_test_main.cpp
   lammps/test_fix_tet.cpp
   lammps/test_fix_tet_plasticity.cpp
+  lammps/test_contact_erosion.cpp
   lammps/test_read_mesh.cpp
   ${PROJECT_SOURCE_DIR}/src/PKG-CRUSHABLE/crushable_mesh_arrays.cpp    # to inspect the mesh arrays
 )

@@ -6,6 +6,7 @@ add_library(crushable_core STATIC
   core/concrete_parameters.cpp
   core/deformation_history.cpp
   core/element_material.cpp
+  core/erosion.cpp
   core/gmsh_reader.cpp
   core/johnson_cook.cpp
   core/material_point.cpp
@@ -38,7 +39,9 @@ add_library(crushableplugin MODULE
   crushable_mesh_arrays.cpp
   crushable_read_mesh.cpp
   fix_crushable_tet.cpp
+  fix_crushable_tet_erosion.cpp
   fix_crushable_vtk.cpp
+  pair_crushable_contact.cpp
 )
 target_link_libraries(crushableplugin PRIVATE crushable_core lammps)
 target_compile_options(crushableplugin PRIVATE -Wall -Wextra)

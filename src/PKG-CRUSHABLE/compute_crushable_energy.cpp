@@ -1,20 +1,26 @@
 /* ----------------------------------------------------------------------
    crushable: compute ID group crushable/energy fix-ID
 
-   Global vector: 1 kinetic energy of the group's atoms (J), 2 internal work of the elements of fix
-   crushable/tet fix-ID (J), 3 their sum, 4 the balance error (sum - sum at the first evaluation) /
-   (sum at the first evaluation), 5-9 plastic, damage-heat, fracture, compaction and viscous work.
-   Without external work (free bodies, impact) the sum is conserved, so 4 measures the error of the
-   time integration and of everything that does not conserve energy.
+   Global vector: 1 kinetic energy of the group's atoms and of the particles of crushable/tet
+   fix-ID (J), 2 internal work of its elements (J), 3 the total 1 + 2 + 10 + 11, 4 the balance error
+   (total - total at the first evaluation) / (total at the first evaluation), 5-9 plastic,
+   damage-heat, fracture, compaction and viscous work, 10 kinetic energy removed by conversions of
+   elements into particles (the nodes' motion relative to the particle), 11 potential energy of the
+   pair style (the contact). Without external work (free bodies, impact) the total is conserved, so
+   4 measures the error of the time integration and of everything that does not conserve energy.
 ------------------------------------------------------------------------- */
 
 #include "compute_crushable_energy.h"
+
+#include "crushable_mesh_arrays.h"
 
 #include "atom.h"
 #include "error.h"
 #include "fix.h"
 #include "force.h"
+#include "group.h"
 #include "modify.h"
+#include "pair.h"
 #include "update.h"
 
 #include <cmath>
@@ -31,7 +37,9 @@ ComputeCrushableEnergy::ComputeCrushableEnergy(LAMMPS *lmp, int narg, char **arg
                       "SI units throughout); the input has 'units {}'", update->unit_style);
   fix_id = arg[3];
   vector_flag = 1;
-  size_vector = 9;
+  size_vector = 11;
+  peflag = 1;    // the contact's potential energy is tallied on the steps this compute is used
+  timeflag = 1;
   extvector = 1;
   vector = new double[size_vector];
 }
@@ -54,8 +62,10 @@ void ComputeCrushableEnergy::compute_vector()
   double ke = 0.0;
   const double *rmass = atom->rmass;
   double **v = atom->v;
+  const int igroup_particles = group->find(CrushableMesh::kParticlesGroup);
+  const int moving = groupbit | (igroup_particles >= 0 ? group->bitmask[igroup_particles] : 0);
   for (int i = 0; i < atom->nlocal; ++i)
-    if (atom->mask[i] & groupbit) {
+    if (atom->mask[i] & moving) {
       const double m = rmass ? rmass[i] : atom->mass[atom->type[i]];
       ke += 0.5 * m * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     }
@@ -63,7 +73,16 @@ void ComputeCrushableEnergy::compute_vector()
   MPI_Allreduce(&ke, &ke_all, 1, MPI_DOUBLE, MPI_SUM, world);
   vector[0] = ke_all * force->mvv2e;
   vector[1] = elements->compute_vector(0);
-  vector[2] = vector[0] + vector[1];
+  vector[9] = elements->compute_vector(7);
+  vector[10] = 0.0;
+  if (force->pair) {
+    if (update->eflag_global != invoked_vector)
+      error->all(FLERR, "compute crushable/energy: the pair energy was not tallied on step {}; use "
+                        "this compute on thermo or output steps only", update->ntimestep);
+    const double mine = force->pair->eng_vdwl + force->pair->eng_coul;
+    MPI_Allreduce(&mine, &vector[10], 1, MPI_DOUBLE, MPI_SUM, world);
+  }
+  vector[2] = vector[0] + vector[1] + vector[9] + vector[10];
   if (!have_reference) {
     reference = vector[2];
     have_reference = true;

@@ -15,7 +15,9 @@ class LAMMPS;
 namespace CrushableMesh {
 
 constexpr const char *kNodesGroup = "crushable_nodes";
-constexpr const char *kElementsGroup = "crushable_elements";
+constexpr const char *kElementsGroup = "crushable_elements";    // elements not eroded
+constexpr const char *kParticlesGroup = "crushable_particles";  // eroded elements, now particles
+constexpr const char *kSurfaceGroup = "crushable_surface";      // elements with a free face
 constexpr const char *kArraysFixId = "crushable_mesh";
 
 struct Connectivity {

@@ -10,6 +10,7 @@
 #include "compute_crushable_energy.h"
 #include "fix_crushable_tet.h"
 #include "fix_crushable_vtk.h"
+#include "pair_crushable_contact.h"
 
 using namespace LAMMPS_NS;
 
@@ -28,6 +29,11 @@ Fix *tet_creator(LAMMPS *lmp, int argc, char **argv)
 Fix *vtk_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixCrushableVtk(lmp, argc, argv);
+}
+
+Pair *contact_creator(LAMMPS *lmp)
+{
+  return new PairCrushableContact(lmp);
 }
 
 Compute *energy_creator(LAMMPS *lmp, int argc, char **argv)
@@ -76,4 +82,7 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   vtk.info = "crushable: ParaView output of the tetrahedral mesh";
   vtk.creator.v2 = (lammpsplugin_factory2 *) &vtk_creator;
   (*reg)(&vtk, lmp);
+  register_style(lmp, handle, reg, "pair", "crushable/contact",
+                 "crushable: frictionless pinball contact of bodies and particles",
+                 (lammpsplugin_factory1 *) &contact_creator);
 }

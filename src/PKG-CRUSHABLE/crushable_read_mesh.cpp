@@ -51,7 +51,8 @@ struct NodeTable {
   std::vector<crushable::Tag> tet_faces;    // 4 per tetrahedron: neighbour index or -1
 };
 
-constexpr int kMaxFaceGroups = 30;    // one int of bits, and LAMMPS has 32 groups in all
+// LAMMPS has 32 groups in all; all, crushable_nodes/elements/particles/surface and the bodies need some
+constexpr int kMaxFaceGroups = 24;
 
 void broadcast_strings(std::vector<std::string> &list, MPI_Comm world, int me)
 {
@@ -177,14 +178,15 @@ void CrushableReadMesh::command(int narg, char **arg)
       hi[d] = std::max(hi[d], table.x[3 * i + d]);
     }
 
-  // atom types: nodes of body b are type b + 1, its element carriers type nbodies + b + 1
-  const int ntypes_needed = 2 * nbodies;
+  // atom types: nodes of body b are type b + 1, its element carriers type nbodies + b + 1 and the
+  // particles its eroded elements become (fix crushable/tet) type 2 nbodies + b + 1
+  const int ntypes_needed = 3 * nbodies;
   if (!domain->box_exist) {
     create_box_around(lo, hi, ntypes_needed, margin);
   } else {
     if (atom->ntypes < ntypes_needed)
-      error->all(FLERR, "crushable/read_mesh: {} has {} bodies, which need {} atom types (nodes and "
-                        "elements of each body), but the box has only {}; create the box with at "
+      error->all(FLERR, "crushable/read_mesh: {} has {} bodies, which need {} atom types (nodes, "
+                        "elements and particles of each body), but the box has only {}; create the box with at "
                         "least {} types", file, nbodies, ntypes_needed, atom->ntypes, ntypes_needed);
     for (int d = 0; d < 3; ++d)
       if (lo[d] < domain->boxlo[d] || hi[d] > domain->boxhi[d])
@@ -200,6 +202,8 @@ void CrushableReadMesh::command(int narg, char **arg)
     face_bit[f] = group->bitmask[group->find_or_create(table.face_names[f].c_str())];
   const int nodes_bit = group->bitmask[group->find_or_create(kNodesGroup)];
   const int elements_bit = group->bitmask[group->find_or_create(kElementsGroup)];
+  const int surface_bit = group->bitmask[group->find_or_create(kSurfaceGroup)];
+  group->find_or_create(kParticlesGroup);    // empty until elements erode
   const Connectivity conn = find_connectivity(lmp, true);
 
   // atoms go to the rank whose subdomain holds them; the outer faces of the box are closed
@@ -256,6 +260,7 @@ void CrushableReadMesh::command(int narg, char **arg)
     for (int k = 0; k < 4; ++k) {
       const crushable::Tag nb = table.tet_faces[4 * e + k];
       atom->iarray[conn.faces][n][k] = nb < 0 ? 0 : static_cast<int>(element_tag0 + nb + 1);
+      if (nb < 0) atom->mask[n] |= surface_bit;    // a face on the body's boundary
     }
     atom->dvector[conn.volume][n] = table.tet_volume[e];
     if (atom->radius_flag) atom->radius[n] = std::cbrt(3.0 * table.tet_volume[e] / (4.0 * MY_PI));
@@ -279,8 +284,8 @@ void CrushableReadMesh::command(int narg, char **arg)
     if (norphans > 0)
       utils::logmesg(lmp, "  {} nodes of no tetrahedron (geometry points) were skipped\n", norphans);
     for (int b = 0; b < nbodies; ++b)
-      utils::logmesg(lmp, "  body {}: nodes atom type {}, elements atom type {}\n", table.body_names[b],
-                     b + 1, nbodies + b + 1);
+      utils::logmesg(lmp, "  body {}: nodes atom type {}, elements atom type {}, particles atom type {}\n",
+                     table.body_names[b], b + 1, nbodies + b + 1, 2 * nbodies + b + 1);
     for (const auto &f : table.face_names) utils::logmesg(lmp, "  face group {}\n", f);
   }
 }

@@ -41,7 +41,9 @@ using crushable::Vec3d;
 
 namespace {
 constexpr int kOutputColumns = 15;
-enum Energy { WORK = 0, PLASTIC, DAMAGE_HEAT, FRACTURE, COMPACTION, VISCOUS, NENERGY };
+// global vector: the energies 1-6, the stable step 7, then 8 EROSION, 9 the contact's stable step,
+// 10 the number of particles
+constexpr int kVectorSize = 10;
 
 // Positions and velocities of the nodes j of an element.
 void gather(double **x, double **v, const int *j, std::array<Vec3d, 4> &X, std::array<Vec3d, 4> &V)
@@ -65,7 +67,10 @@ FixCrushableTet::FixCrushableTet(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), nstate(1), state(nullptr), peratom(nullptr), theta0(294.0), safety(0.0),
     visc_quadratic(1.5), visc_linear(0.06), nodes_index(-1), body_index(-1), volume_index(-1),
     dt_stable(0.0), comm_pass(CommPass::Mass), nodal_dilatation(false), conduction(false),
-    faces_index(-1), dt_conduction(std::numeric_limits<double>::infinity())
+    faces_index(-1), dt_conduction(std::numeric_limits<double>::infinity()), erosion_strain(0.5),
+    erosion_altitude(0.1), orphans_pending(false), nparticles(0),
+    dt_contact(std::numeric_limits<double>::infinity()), nodes_bit(0), elements_bit(0),
+    particles_bit(0), surface_bit(0)
 {
   if (narg < 6) utils::missing_cmd_args(FLERR, "fix crushable/tet", error);
   if (strcmp(update->unit_style, "si") != 0)
@@ -115,6 +120,22 @@ FixCrushableTet::FixCrushableTet(LAMMPS *lmp, int narg, char **arg) :
       else if (mode == "element") nodal_dilatation = false;
       else error->all(FLERR, iarg + 1, "fix crushable/tet volumetric must be 'element' or 'nodal', got {}", mode);
       iarg += 2;
+    } else if (key == "erosion") {
+      if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix crushable/tet erosion", error);
+      if (strcmp(arg[iarg + 1], "none") == 0) {
+        erosion_strain = 0.0;
+      } else {
+        erosion_strain = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+        if (!(erosion_strain > 0.0))
+          error->all(FLERR, iarg + 1, "fix crushable/tet erosion strain must be > 0 or 'none', got {}", erosion_strain);
+      }
+      iarg += 2;
+    } else if (key == "erosion/altitude") {
+      if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix crushable/tet erosion/altitude", error);
+      erosion_altitude = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(erosion_altitude >= 0.0 && erosion_altitude < 1.0))
+        error->all(FLERR, iarg + 1, "fix crushable/tet erosion/altitude must be in [0, 1), got {}", erosion_altitude);
+      iarg += 2;
     } else if (key == "viscosity") {
       if (iarg + 2 >= narg) utils::missing_cmd_args(FLERR, "fix crushable/tet viscosity", error);
       visc_quadratic = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -124,7 +145,8 @@ FixCrushableTet::FixCrushableTet(LAMMPS *lmp, int narg, char **arg) :
       iarg += 3;
     } else {
       error->all(FLERR, iarg, "Unknown fix crushable/tet keyword '{}'; expected material, "
-                              "temperature, dt/safety, viscosity, volumetric or conduction", key);
+                              "temperature, dt/safety, viscosity, volumetric, conduction, erosion or "
+                              "erosion/altitude", key);
     }
   }
   if (bodies.empty()) error->all(FLERR, "fix crushable/tet needs at least one 'material <body> <file>'");
@@ -132,21 +154,22 @@ FixCrushableTet::FixCrushableTet(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR, "fix crushable/tet needs per-atom masses (lumped nodal masses): use "
                       "'atom_style sphere' before crushable/read_mesh");
 
-  for (const auto &b : bodies) nstate = std::max(nstate, 1 + b.material->state_size());
+  nstate = kHeader;
+  for (const auto &b : bodies) nstate = std::max(nstate, kHeader + b.material->state_size());
   std::fill(energy, energy + NENERGY, 0.0);
 
   peratom_flag = 1;
   size_peratom_cols = kOutputColumns;
   peratom_freq = 1;
   vector_flag = 1;
-  size_vector = NENERGY + 1;
+  size_vector = kVectorSize;
   global_freq = 1;
   extvector = -1;
   extlist = new int[size_vector];
-  for (int k = 0; k < NENERGY; ++k) extlist[k] = 1;
-  extlist[NENERGY] = 0;
+  for (int k = 0; k < size_vector; ++k) extlist[k] = 1;
+  extlist[6] = extlist[8] = 0;    // time steps are intensive
   comm_reverse = 2;
-  comm_forward = 2;
+  comm_forward = 7;    // the most: node velocity, force and mass before a conversion
   restart_peratom = 1;
   restart_global = 1;
   maxexchange = nstate;
@@ -175,7 +198,7 @@ void FixCrushableTet::post_constructor()
 
 int FixCrushableTet::setmask()
 {
-  return PRE_REVERSE | END_OF_STEP;
+  return PRE_REVERSE | END_OF_STEP | PRE_EXCHANGE;
 }
 
 void FixCrushableTet::init()
@@ -193,8 +216,14 @@ void FixCrushableTet::init()
     error->all(FLERR, "fix crushable/tet needs the velocities of ghost nodes: add 'comm_modify vel yes'");
   if (!force->newton_pair)
     error->all(FLERR, "fix crushable/tet writes forces on ghost nodes and needs 'newton on'");
-  if (group->find(CrushableMesh::kNodesGroup) < 0)
-    error->all(FLERR, "fix crushable/tet: group {} of crushable/read_mesh is missing", CrushableMesh::kNodesGroup);
+  for (const char *name : {CrushableMesh::kNodesGroup, CrushableMesh::kElementsGroup,
+                           CrushableMesh::kParticlesGroup, CrushableMesh::kSurfaceGroup})
+    if (group->find(name) < 0)
+      error->all(FLERR, "fix crushable/tet: group {} of crushable/read_mesh is missing", name);
+  nodes_bit = group->bitmask[group->find(CrushableMesh::kNodesGroup)];
+  elements_bit = group->bitmask[group->find(CrushableMesh::kElementsGroup)];
+  particles_bit = group->bitmask[group->find(CrushableMesh::kParticlesGroup)];
+  surface_bit = group->bitmask[group->find(CrushableMesh::kSurfaceGroup)];
   assign_materials();
 }
 
@@ -241,7 +270,7 @@ void FixCrushableTet::initialise_states()
     input->variable->compute_atom(ivar, igroup, theta.data(), 1, 0);
   }
   for (int i = 0; i < atom->nlocal; ++i) {
-    if (!(atom->mask[i] & groupbit) || state[i][0] != 0.0) continue;
+    if (!(atom->mask[i] & groupbit) || state[i][kMaterial] != 0.0) continue;
     const int b = atom->ivector[body_index][i];
     const int k = b < static_cast<int>(material_of_body.size()) ? material_of_body[b] : -1;
     if (k < 0) {
@@ -253,8 +282,15 @@ void FixCrushableTet::initialise_states()
       fail(fmt::format("fix crushable/tet: initial temperature {} K of element {} is not > 0", theta[i], atom->tag[i]));
       continue;
     }
-    state[i][0] = k + 1;
-    bodies[k].material->init_state(&state[i][1], theta[i]);
+    state[i][kMaterial] = k + 1;
+    bodies[k].material->init_state(&state[i][kHeader], theta[i]);
+    state[i][kErosionStrain] = 0.0;
+    state[i][kContactRadius] = kNewParticle;
+    int j[4];
+    if (!find_nodes(i, j)) continue;
+    std::array<Vec3d, 4> X, V;
+    gather(atom->x, atom->v, j, X, V);
+    state[i][kAltitude0] = crushable::tet_geometry(X).min_altitude;
   }
 }
 
@@ -279,7 +315,8 @@ bool FixCrushableTet::find_nodes(int i, int *j)
 // True if atom i is an element of this fix whose four nodes are found (else fail() records why).
 bool FixCrushableTet::element_nodes(int i, int *j)
 {
-  return (atom->mask[i] & groupbit) && state[i][0] != 0.0 && find_nodes(i, j);
+  return (atom->mask[i] & groupbit) && (atom->mask[i] & elements_bit) && state[i][kMaterial] != 0.0 &&
+         find_nodes(i, j);
 }
 
 void FixCrushableTet::fail(const std::string &why)
@@ -302,31 +339,41 @@ void FixCrushableTet::stop_if_failed()
   error->all(FLERR, "{}", message);
 }
 
-// Lumped mass: a quarter of each element's mass on each of its nodes (rho_0 V_0 / 4).
-void FixCrushableTet::lumped_masses()
+double FixCrushableTet::carrier_mass(int i) const
+{
+  const auto &mat = *bodies[static_cast<int>(state[i][kMaterial]) - 1].material;
+  return mat.reference_density() * atom->dvector[volume_index][i];
+}
+
+// Lumped mass: a quarter of each element's mass on each of its nodes (rho_0 V_0 / 4). During a
+// run (after conversions) a node left without elements has mass 0: it leaves every group, stops,
+// and is deleted at the next reneighbouring (pre_exchange); at set-up such a node is an error.
+void FixCrushableTet::lumped_masses(bool during_run)
 {
   double *rmass = atom->rmass;
   const int nall = atom->nlocal + atom->nghost;
-  const int nodes_bit = group->bitmask[group->find(CrushableMesh::kNodesGroup)];
   for (int i = 0; i < nall; ++i)
     if (atom->mask[i] & nodes_bit) rmass[i] = 0.0;
   for (int i = 0; i < atom->nlocal; ++i) {
-    if (!(atom->mask[i] & groupbit) || state[i][0] == 0.0) continue;
     int j[4];
-    if (!find_nodes(i, j)) continue;
-    const auto &mat = *bodies[static_cast<int>(state[i][0]) - 1].material;
-    const double m = mat.reference_density() * atom->dvector[volume_index][i] / 4.0;
+    if (!element_nodes(i, j)) continue;
+    const double m = carrier_mass(i) / 4.0;
     for (int k = 0; k < 4; ++k) rmass[j[k]] += m;
   }
   stop_if_failed();
   comm_pass = CommPass::Mass;
   comm->reverse_comm(this, 1);
-  for (int i = 0; i < atom->nlocal; ++i)
-    if ((atom->mask[i] & nodes_bit) && !(rmass[i] > 0.0)) {
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & nodes_bit) || rmass[i] > 0.0) continue;
+    if (!during_run) {
       fail(fmt::format("fix crushable/tet: node {} has no mass: it belongs to no element of this fix",
                        atom->tag[i]));
       break;
     }
+    atom->mask[i] = 1;    // group all only: no time integration, no boundary condition
+    for (int d = 0; d < 3; ++d) atom->v[i][d] = atom->f[i][d] = 0.0;
+    orphans_pending = true;
+  }
   stop_if_failed();
 }
 
@@ -334,7 +381,7 @@ void FixCrushableTet::setup_pre_reverse(int, int)
 {
   initialise_states();
   stop_if_failed();
-  lumped_masses();
+  lumped_masses(false);
   element_loop(false);
 }
 
@@ -359,8 +406,8 @@ void FixCrushableTet::conduct()
   const int nall = atom->nlocal + atom->nghost;
   element_temperature.assign(nall, 0.0);
   for (int i = 0; i < atom->nlocal; ++i)
-    if ((atom->mask[i] & groupbit) && state[i][0] != 0.0)
-      element_temperature[i] = bodies[static_cast<int>(state[i][0]) - 1].material->scalars(&state[i][1]).temperature;
+    if ((atom->mask[i] & groupbit) && state[i][kMaterial] != 0.0)    // elements and particles
+      element_temperature[i] = bodies[static_cast<int>(state[i][kMaterial]) - 1].material->scalars(&state[i][kHeader]).temperature;
   comm_pass = CommPass::Temperature;
   comm->forward_comm(this, 1);
   double **x = atom->x;
@@ -369,7 +416,7 @@ void FixCrushableTet::conduct()
   for (int i = 0; i < atom->nlocal; ++i) {
     int j[4];
     if (!element_nodes(i, j)) continue;
-    const auto &mat = *bodies[static_cast<int>(state[i][0]) - 1].material;
+    const auto &mat = *bodies[static_cast<int>(state[i][kMaterial]) - 1].material;
     const double kappa = mat.conductivity();
     if (kappa <= 0.0) continue;
     std::array<Vec3d, 4> X, V;
@@ -386,6 +433,7 @@ void FixCrushableTet::conduct()
                          "{}; increase 'comm_modify cutoff'", tag_n, atom->tag[i], comm->me));
         continue;
       }
+      if (!(atom->mask[n] & elements_bit)) continue;    // eroded: heat flows only between elements
       n = domain->closest_image(i, n);
       const Vec3d area = -3.0 * g.volume * g.grad[k];    // outward area vector of the face opposite k
       const double A = area.norm();
@@ -397,7 +445,7 @@ void FixCrushableTet::conduct()
       conductance += C;
     }
     const double capacity = mat.reference_density() * atom->dvector[volume_index][i] * mat.specific_heat();
-    mat.add_temperature(&state[i][1], dt * heat / capacity);
+    mat.add_temperature(&state[i][kHeader], dt * heat / capacity);
     if (conductance > 0.0) dt_conduction = std::min(dt_conduction, capacity / conductance);
   }
   stop_if_failed();
@@ -447,14 +495,20 @@ void FixCrushableTet::element_loop(bool advance)
   const double t_start = update->atime + (update->ntimestep - update->atimestep - (advance ? 1 : 0)) * dt;
   const crushable::BulkViscosity bv{visc_quadratic, visc_linear};
   dt_stable = std::numeric_limits<double>::infinity();
+  eroded.clear();
+  const bool erosion = advance && erosion_strain > 0.0;
   for (int i = 0; i < atom->nlocal; ++i) {
     int j[4];
     if (!element_nodes(i, j)) continue;
     std::array<Vec3d, 4> X, V;
     gather(atom->x, atom->v, j, X, V);
-    const auto &mat = *bodies[static_cast<int>(state[i][0]) - 1].material;
-    double *st = &state[i][1];
+    const auto &mat = *bodies[static_cast<int>(state[i][kMaterial]) - 1].material;
+    double *st = &state[i][kHeader];
     const crushable::TetGeometry g = crushable::tet_geometry(X);
+    if (erosion && erodes(i, g, atom->dvector[volume_index][i])) {    // inverted or flattened
+      eroded.push_back(i);
+      continue;
+    }
     if (!(g.volume > 0.0)) {
       fail(fmt::format("fix crushable/tet: element {} is inverted (volume {:.3e} m^3) at step {}; "
                        "the time step is too large or the mesh too distorted", atom->tag[i], g.volume,
@@ -465,6 +519,10 @@ void FixCrushableTet::element_loop(bool advance)
     double c, q = 0.0;
     if (advance) {
       const crushable::TetGeometry gm = crushable::tet_geometry(mid_step(X, V, dt));
+      if (erosion && !(gm.volume > 0.0)) {
+        eroded.push_back(i);
+        continue;
+      }
       if (!(gm.volume > 0.0)) {
         fail(fmt::format("fix crushable/tet: element {} inverted during step {}; reduce the time step",
                          atom->tag[i], update->ntimestep));
@@ -495,6 +553,12 @@ void FixCrushableTet::element_loop(bool advance)
       energy[DAMAGE_HEAT] += gm.volume * r.damage_heat;
       energy[FRACTURE] += gm.volume * r.fracture_energy;
       energy[COMPACTION] += gm.volume * r.compaction_work;
+      // an element that reaches its erosion strain still acts this step; it becomes a particle at
+      // the end of the step (end_of_step)
+      if (erosion) {
+        accumulate_erosion_strain(i, L, dt);
+        if (erodes(i, g, atom->dvector[volume_index][i])) eroded.push_back(i);
+      }
     } else {
       sigma = mat.stress(st);
       c = mat.sound_speed(st);
@@ -529,12 +593,14 @@ void FixCrushableTet::element_loop(bool advance)
   stop_if_failed();
 }
 
-// Time step control: dt = safety x the smallest stable step of all elements.
+// Conversion of the eroded elements, then time step control: dt = safety x the smallest stable step
+// of all elements (and of the contact).
 void FixCrushableTet::end_of_step()
 {
+  convert_eroded();
   if (safety <= 0.0) return;
   double dtmin = 0.0;
-  const double mine = std::min(dt_stable, dt_conduction);
+  const double mine = std::min({dt_stable, dt_conduction, dt_contact});
   MPI_Allreduce(&mine, &dtmin, 1, MPI_DOUBLE, MPI_MIN, world);
   if (!std::isfinite(dtmin)) return;
   const double dt = safety * dtmin;
@@ -549,8 +615,13 @@ void FixCrushableTet::end_of_step()
 
 double FixCrushableTet::compute_vector(int n)
 {
-  double mine = n < NENERGY ? energy[n] : dt_stable, all = 0.0;
-  MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, n < NENERGY ? MPI_SUM : MPI_MIN, world);
+  if (n == 9) return static_cast<double>(nparticles);
+  double mine = 0.0, all = 0.0;
+  if (n < 6) mine = energy[n];
+  else if (n == 6) mine = dt_stable;
+  else if (n == 7) mine = energy[EROSION];
+  else mine = dt_contact;
+  MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, (n == 6 || n == 8) ? MPI_MIN : MPI_SUM, world);
   return all;
 }
 
@@ -561,9 +632,11 @@ void FixCrushableTet::write_restart(FILE *fp)
   double total[NENERGY];
   MPI_Allreduce(energy, total, NENERGY, MPI_DOUBLE, MPI_SUM, world);
   if (comm->me == 0) {
-    int size = NENERGY * sizeof(double);
+    const double count = static_cast<double>(nparticles);
+    int size = (NENERGY + 1) * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
     fwrite(total, sizeof(double), NENERGY, fp);
+    fwrite(&count, sizeof(double), 1, fp);
   }
 }
 
@@ -571,6 +644,7 @@ void FixCrushableTet::restart(char *buf)
 {
   const auto *values = reinterpret_cast<const double *>(buf);
   for (int k = 0; k < NENERGY; ++k) energy[k] = comm->me == 0 ? values[k] : 0.0;
+  nparticles = static_cast<bigint>(values[NENERGY]);
 }
 
 // ---- per-atom arrays: grow, copy, exchange, restart ----
@@ -642,8 +716,10 @@ int FixCrushableTet::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
   for (int k = first; k < first + n; ++k) {
-    if (comm_pass == CommPass::Mass) {
-      buf[m++] = atom->rmass[k];
+    if (comm_pass == CommPass::Mass) {    // nodes only: a ghost particle keeps its own mass
+      buf[m++] = (atom->mask[k] & nodes_bit) ? atom->rmass[k] : 0.0;
+    } else if (comm_pass == CommPass::Exposed) {
+      buf[m++] = exposed[k];
     } else {
       buf[m++] = nodal_weight[k];
       buf[m++] = nodal_rate[k];
@@ -658,6 +734,8 @@ void FixCrushableTet::unpack_reverse_comm(int n, int *list, double *buf)
   for (int k = 0; k < n; ++k) {
     if (comm_pass == CommPass::Mass) {
       atom->rmass[list[k]] += buf[m++];
+    } else if (comm_pass == CommPass::Exposed) {
+      exposed[list[k]] += buf[m++];
     } else {
       nodal_weight[list[k]] += buf[m++];
       nodal_rate[list[k]] += buf[m++];
@@ -672,6 +750,14 @@ int FixCrushableTet::pack_forward_comm(int n, int *list, double *buf, int, int *
   for (int k = 0; k < n; ++k) {
     if (comm_pass == CommPass::Temperature) {
       buf[m++] = element_temperature[list[k]];
+    } else if (comm_pass == CommPass::Flags) {
+      buf[m++] = atom->mask[list[k]];
+      buf[m++] = atom->type[list[k]];
+    } else if (comm_pass == CommPass::NodeState) {
+      const int i = list[k];
+      for (int d = 0; d < 3; ++d) buf[m++] = atom->v[i][d];
+      for (int d = 0; d < 3; ++d) buf[m++] = atom->f[i][d];
+      buf[m++] = atom->rmass[i];
     } else {
       buf[m++] = nodal_weight[list[k]];
       buf[m++] = nodal_rate[list[k]];
@@ -686,6 +772,13 @@ void FixCrushableTet::unpack_forward_comm(int n, int first, double *buf)
   for (int k = first; k < first + n; ++k) {
     if (comm_pass == CommPass::Temperature) {
       element_temperature[k] = buf[m++];
+    } else if (comm_pass == CommPass::Flags) {
+      atom->mask[k] = static_cast<int>(buf[m++]);
+      atom->type[k] = static_cast<int>(buf[m++]);
+    } else if (comm_pass == CommPass::NodeState) {
+      for (int d = 0; d < 3; ++d) atom->v[k][d] = buf[m++];
+      for (int d = 0; d < 3; ++d) atom->f[k][d] = buf[m++];
+      atom->rmass[k] = buf[m++];
     } else {
       nodal_weight[k] = buf[m++];
       nodal_rate[k] = buf[m++];

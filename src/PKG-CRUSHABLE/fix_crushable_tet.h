@@ -4,6 +4,9 @@
    Each element is a carrier atom (created by crushable/read_mesh) that holds its node tags and its
    material state; the state migrates with the carrier. Internal forces are added to the node atoms
    (local or ghost) in pre_reverse, so LAMMPS's reverse communication sums them onto the owners.
+   An element that reaches its erosion strain, or is about to invert, becomes a particle: the same
+   atom, now in group crushable_particles, with the element's mass, momentum and state
+   (fix_crushable_tet_erosion.cpp).
 ------------------------------------------------------------------------- */
 #ifdef FIX_CLASS
 // clang-format off
@@ -20,8 +23,11 @@ FixStyle(crushable/tet,FixCrushableTet);
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 namespace crushable {
 class ElementMaterial;
+struct TetGeometry;
 }
 
 namespace LAMMPS_NS {
@@ -37,6 +43,7 @@ class FixCrushableTet : public Fix {
   void setup_pre_reverse(int, int) override;
   void pre_reverse(int, int) override;
   void end_of_step() override;
+  void pre_exchange() override;
   double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
@@ -55,6 +62,19 @@ class FixCrushableTet : public Fix {
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
   double memory_usage() override;
+
+  // ---- for pair crushable/contact ----
+  // Mass of element or particle i (rho_0 V_0).
+  double carrier_mass(int i) const;
+  // Contact radius of particle i; kNewParticle until the contact pair first sets it.
+  double &contact_radius(int i) { return state[i][kContactRadius]; }
+  static constexpr double kNewParticle = -1.0e300;
+  void report_contact_time_step(double dt) { dt_contact = dt; }
+  // contact energy that a conversion releases (counted with the conversions' kinetic energy)
+  void add_conversion_energy(double e) { energy[EROSION] += e; }
+
+  // layout of a carrier's state: a header, then the material's own state
+  enum Header { kMaterial = 0, kErosionStrain, kAltitude0, kContactRadius, kHeader };
 
  private:
   struct BodyMaterial {
@@ -75,8 +95,11 @@ class FixCrushableTet : public Fix {
   int nodes_index, body_index, volume_index;    // custom per-atom arrays of crushable/read_mesh
 
   double dt_stable;                  // smallest stable time step of the local elements, last step
-  double energy[6];                  // local accumulators, see compute_vector
-  enum class CommPass { Mass, NodalSums, Temperature };
+  // local energy accumulators (J), see compute_vector; EROSION: kinetic energy of the nodes' motion
+  // relative to the particle, which a conversion removes
+  enum Energy { WORK = 0, PLASTIC, DAMAGE_HEAT, FRACTURE, COMPACTION, VISCOUS, EROSION, NENERGY };
+  double energy[NENERGY];
+  enum class CommPass { Mass, NodalSums, Temperature, Exposed, NodeState, Flags };
   CommPass comm_pass;                // what the fix's own reverse/forward communication carries
   bool nodal_dilatation;             // volumetric strain rate averaged over the nodes (anti-locking)
   std::vector<double> nodal_weight, nodal_rate;    // per local+ghost node: sum V/4, sum V/4 tr L
@@ -89,9 +112,23 @@ class FixCrushableTet : public Fix {
   double dt_conduction;                            // stable step of the explicit conduction
   void conduct();
 
+  // erosion (fix_crushable_tet_erosion.cpp)
+  double erosion_strain;      // equivalent strain at which an element erodes; <= 0: never
+  double erosion_altitude;    // erode when the smallest altitude falls below this x its initial one
+  std::vector<int> eroded;    // local elements to convert at the end of this step's element loop
+  std::vector<double> exposed;    // per local+ghost carrier: 1 if a face neighbour eroded this step
+  bool orphans_pending;           // local nodes left without element, deleted at the next reneighbouring
+  bigint nparticles;              // particles made by this fix so far (global)
+  double dt_contact;              // stable step of the contact pair on this rank (infinite: none)
+  int nodes_bit, elements_bit, particles_bit, surface_bit;
+  bool erodes(int i, const crushable::TetGeometry &g, double vol0) const;
+  void accumulate_erosion_strain(int i, const Eigen::Matrix3d &L, double dt);
+  void convert_eroded();
+  void expose_neighbours();
+
   void assign_materials();
   void initialise_states();
-  void lumped_masses();
+  void lumped_masses(bool during_run);
   void element_loop(bool advance);
   bool find_nodes(int i, int *j);
   bool element_nodes(int i, int *j);    // an element of this fix, with its 4 nodes found

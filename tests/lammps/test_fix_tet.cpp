@@ -444,7 +444,7 @@ TEST_F(FixTet, HeatConductionFollowsTheErfSolution)
 TEST_F(FixTet, InvertedElementStopsEveryRankWithItsName)
 {
   mesh(kBox);
-  command("fix tet crushable_elements crushable/tet material block " + kSteel);
+  command("fix tet crushable_elements crushable/tet material block " + kSteel + " erosion none");
   command("fix nve crushable_nodes nve");
   // one corner node thrown through its elements in one step
   command("group corner id 1");

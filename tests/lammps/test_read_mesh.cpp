@@ -59,9 +59,13 @@ TEST_F(ReadMesh, CreatesNodesTypesAndGroups)
 {
   command("crushable/read_mesh " + kTwoBodies);
   EXPECT_EQ(lmp->atom->natoms, 12 + 6);    // nodes and element carriers
-  EXPECT_EQ(lmp->atom->ntypes, 4);         // per body: nodes, elements
+  EXPECT_EQ(lmp->atom->ntypes, 6);         // per body: nodes, elements, particles
   EXPECT_EQ(group_count("crushable_nodes"), 12);
   EXPECT_EQ(group_count("crushable_elements"), 6);
+  EXPECT_EQ(group_count("crushable_particles"), 0);
+  // a single tetrahedron (the ball) and the plate's tetrahedra each have a free face
+  EXPECT_GT(group_count("crushable_surface"), 0);
+  EXPECT_LE(group_count("crushable_surface"), 6);
   EXPECT_EQ(group_count("plate"), 8);
   EXPECT_EQ(group_count("ball"), 4);
   EXPECT_EQ(group_count("bottom"), 4);
@@ -135,7 +139,7 @@ TEST_F(ReadMesh, ReadsAMeshWrittenByGmsh)
 TEST_F(ReadMesh, IntoAnExistingBox)
 {
   command("region world block -1 2 -1 2 -1 4");
-  command("create_box 4 world");
+  command("create_box 6 world");
   command("crushable/read_mesh " + kTwoBodies);
   EXPECT_EQ(lmp->atom->natoms, 18);
   EXPECT_EQ(group_count("ball"), 4);
@@ -150,15 +154,15 @@ TEST_F(ReadMesh, RejectsOtherUnits)
 TEST_F(ReadMesh, RejectsBoxTooSmall)
 {
   command("region world block -1 2 -1 2 -1 2.5");
-  command("create_box 4 world");
+  command("create_box 6 world");
   expect_error("crushable/read_mesh " + kTwoBodies, "extends beyond the simulation box in dimension z");
 }
 
 TEST_F(ReadMesh, RejectsTooFewTypes)
 {
   command("region world block -1 2 -1 2 -1 4");
-  command("create_box 3 world");
-  expect_error("crushable/read_mesh " + kTwoBodies, "has 2 bodies, which need 4 atom types.*has only 3");
+  command("create_box 5 world");
+  expect_error("crushable/read_mesh " + kTwoBodies, "has 2 bodies, which need 6 atom types.*has only 5");
 }
 
 TEST_F(ReadMesh, MalformedFileStopsEveryRankWithFileAndLine)

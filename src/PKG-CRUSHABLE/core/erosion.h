@@ -1,0 +1,39 @@
+// Erosion of an element into a meshless particle (paper Sec. 4.2, reading note N8): the criterion
+// and the conservative hand-over of mass and momentum. No LAMMPS here.
+#pragma once
+
+#include "tensor.h"
+
+#include <array>
+
+namespace crushable {
+
+using Vec3d = Eigen::Vector3d;
+
+// Erosion strain, following EPIC [47,62]: the larger of the accumulated equivalent total strain
+// eps_eq = integral of sqrt(2/3 D':D') dt (D' the deviator of the rate of deformation) and the
+// magnitude of the volumetric (logarithmic) strain |ln(V/V0)|.
+struct ErosionCriterion {
+  double strain = 0.5;       // erosion strain (paper Sec. 4.2: 0.5, after [62]); <= 0: never
+  double altitude = 0.1;     // erode once the smallest altitude is below this x its initial value
+};
+
+// Increment of eps_eq over a step with velocity gradient L.
+double equivalent_strain_increment(const Mat3 &L, double dt);
+
+// Whether an element erodes: its erosion strain reached, or about to invert (volume <= 0, or its
+// smallest altitude below criterion.altitude x the initial one).
+bool element_erodes(const ErosionCriterion &criterion, double eps_eq, double volume, double volume0,
+                    double min_altitude, double min_altitude0);
+
+// The particle an element of mass m becomes, from the velocities of its four nodes, each of which
+// gives up m/4 (the lumped share): mass m, velocity the mass average, and the kinetic energy of the
+// nodes' motion relative to it, which the conversion removes (>= 0). Momentum is conserved exactly.
+struct ParticleFromElement {
+  double mass = 0.0;
+  Vec3d velocity = Vec3d::Zero();
+  double kinetic_energy_removed = 0.0;
+};
+ParticleFromElement particle_from_element(double m, const std::array<Vec3d, 4> &node_velocity);
+
+}    // namespace crushable

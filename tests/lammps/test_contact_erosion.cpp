@@ -1,0 +1,235 @@
+// Erosion of elements into particles and pair crushable/contact inside LAMMPS: conservation of mass
+// and momentum by the conversion, the same particles on 1 and 2 ranks, an elastic sphere on a plate
+// against Hertz theory, a high-speed projectile through a thin concrete plate, and set-up errors.
+#include "lammps_fixture.h"
+
+#include "atom.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace {
+
+const std::string kBox = CRUSHABLE_TEST_BINARY_DATA "/box.msh";
+const std::string kSphereOnPlate = CRUSHABLE_TEST_BINARY_DATA "/sphere_on_plate.msh";
+const std::string kProjectilePlate = CRUSHABLE_TEST_BINARY_DATA "/projectile_plate.msh";
+const std::string kSAC7 = CRUSHABLE_POTENTIALS "/SAC7.crushable";
+const std::string kSteel = CRUSHABLE_POTENTIALS "/steel_4340.crushable";
+const std::string kTungsten = CRUSHABLE_POTENTIALS "/tungsten_alloy.crushable";
+
+// 4340 steel of steel_4340.crushable: K = rho c_0^2, G; E* = E / (2 (1 - nu^2)) of two equal bodies
+double steel_estar()
+{
+  const double K = 7830.0 * 4578.0 * 4578.0, G = 81.8e9;
+  const double E = 9.0 * K * G / (3.0 * K + G), nu = (3.0 * K - 2.0 * G) / (2.0 * (3.0 * K + G));
+  return E / (2.0 * (1.0 - nu * nu));
+}
+
+// set-up shared by the runs: SI units, mesh atoms, elements integrated by fix nve on the nodes and
+// the particles
+std::vector<std::string> set_up(const std::string &mesh, double cutoff)
+{
+  return {"units si", "atom_style sphere", "atom_modify map array", "boundary s s s", "newton on",
+          "comm_modify vel yes cutoff " + std::to_string(cutoff), "crushable/read_mesh " + mesh};
+}
+
+// total mass and momentum of nodes and particles
+const std::vector<std::string> kTotals = {
+    "variable mtot equal mass(crushable_nodes)+mass(crushable_particles)",
+    "variable px equal mass(crushable_nodes)*vcm(crushable_nodes,x)+mass(crushable_particles)*vcm(crushable_particles,x)",
+    "variable py equal mass(crushable_nodes)*vcm(crushable_nodes,y)+mass(crushable_particles)*vcm(crushable_particles,y)",
+    "variable pz equal mass(crushable_nodes)*vcm(crushable_nodes,z)+mass(crushable_particles)*vcm(crushable_particles,z)"};
+
+// A corner of the steel box is driven into the block at 2 km/s: its elements reach the erosion
+// strain (or flatten) and become particles. Returns {particles, particle mass}.
+std::vector<std::string> corner_run()
+{
+  auto lines = set_up(kBox, 0.012);
+  for (const std::string &l :
+       {"fix tet crushable_elements crushable/tet material block " + kSteel,
+        std::string("fix nve crushable_nodes nve"), std::string("fix pnve crushable_particles nve"),
+        std::string("group corner id 1"), std::string("velocity corner set 0 0 -2000"),
+        std::string("timestep 1e-8")})
+    lines.push_back(l);
+  for (const auto &l : kTotals) lines.push_back(l);
+  return lines;
+}
+
+}    // namespace
+
+class ContactErosion : public CrushableLammpsTest {
+ protected:
+  void run_lines(const std::vector<std::string> &lines)
+  {
+    for (const auto &l : lines) command(l);
+  }
+};
+
+TEST_F(ContactErosion, ConversionConservesMassAndMomentum)
+{
+  run_lines(corner_run());
+  command("compute e crushable_nodes crushable/energy tet");
+  command("thermo_style custom step c_e[4]");
+  command("run 0 post no");
+  const double m0 = equal_variable("v_mtot");
+  const double p0[3] = {equal_variable("v_px"), equal_variable("v_py"), equal_variable("v_pz")};
+  const double natoms0 = equal_variable("count(all)");
+  // momentum scale: the corner node's m |v|
+  const double scale = equal_variable("mass(corner)") * 2000.0;
+  ASSERT_GT(scale, 0.0);
+  // the impulsive start of one node at 2 km/s costs the time integration 0.5% of the energy in the
+  // first steps; the balance is taken from step 50, before the first conversion (near step 100)
+  command("run 50 post no");
+  ASSERT_EQ(equal_variable("f_tet[10]"), 0.0);
+  const double balance0 = equal_variable("c_e[4]");
+  command("run 350 post no");
+  const double nparticles = equal_variable("f_tet[10]");
+  EXPECT_GT(nparticles, 0.0) << "no element eroded";
+  EXPECT_EQ(equal_variable("count(crushable_particles)"), nparticles);
+  EXPECT_NEAR(equal_variable("v_mtot"), m0, 1e-13 * m0);
+  EXPECT_NEAR(equal_variable("v_px"), p0[0], 1e-12 * scale);
+  EXPECT_NEAR(equal_variable("v_py"), p0[1], 1e-12 * scale);
+  EXPECT_NEAR(equal_variable("v_pz"), p0[2], 1e-12 * scale);
+  // the corner node lost all its elements and was deleted; the particles carry their mass
+  EXPECT_LT(equal_variable("count(all)"), natoms0);
+  EXPECT_EQ(equal_variable("count(corner)"), 0.0);
+  EXPECT_GT(equal_variable("mass(crushable_particles)"), 0.0);
+  // what the conversions removed is reported and the rest of the energy is accounted for
+  EXPECT_GT(equal_variable("c_e[10]"), 0.0);
+  EXPECT_LT(std::fabs(equal_variable("c_e[4]") - balance0), 5e-4);
+}
+
+TEST_F(ContactErosion, SameParticlesOnOneAndAllRanks)
+{
+  delete lmp;
+  lmp = nullptr;
+  auto run = [](MPI_Comm comm) {
+    LAMMPS_NS::LAMMPS::argv args = {"crushable_test", "-log", "none", "-echo", "none", "-screen", "none", "-nocite"};
+    auto *l = new LAMMPS_NS::LAMMPS(args, comm);
+    l->input->one("plugin load " CRUSHABLE_PLUGIN_FILE);
+    for (const auto &line : corner_run()) l->input->one(line);
+    l->input->one("run 400 post no");
+    l->input->one("variable n equal f_tet[10]");
+    l->input->one("variable m equal mass(crushable_particles)");
+    l->input->one("variable z equal xcm(crushable_particles,z)");
+    std::vector<double> r = {l->input->variable->compute_equal("v_n"), l->input->variable->compute_equal("v_m"),
+                             l->input->variable->compute_equal("v_z")};
+    delete l;
+    return r;
+  };
+  int me = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  std::vector<double> serial(3, 0.0);
+  if (me == 0) serial = run(MPI_COMM_SELF);
+  MPI_Bcast(serial.data(), 3, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  const auto all = run(MPI_COMM_WORLD);
+  EXPECT_GT(serial[0], 0.0);
+  EXPECT_EQ(all[0], serial[0]);
+  EXPECT_NEAR(all[1], serial[1], 1e-12 * serial[1]);
+  EXPECT_NEAR(all[2], serial[2], 1e-9);
+}
+
+TEST_F(ContactErosion, ElasticSphereOnPlateFollowsHertz)
+{
+  // steel sphere R = 5 mm at 5 m/s on a 8 mm steel plate, elastic (far below yield). Hertz:
+  // t_c = 2.868 (m*^2 / (R E*^2 v))^(1/5). With the penalty modulus of the pinballs 10 x E* the
+  // contact layer is stiff beside the bodies' own compliance, and the elements' time step stays
+  // the limit.
+  run_lines(set_up(kSphereOnPlate, 0.007));
+  const double estar = steel_estar();
+  command("fix tet crushable_elements crushable/tet material plate " + kSteel + " material ball " + kSteel +
+          " dt/safety 0.5 viscosity 0 0");
+  command("pair_style crushable/contact tet");
+  command("pair_coeff * * " + std::to_string(10.0 * estar));
+  command("neighbor 0.0002 bin");
+  command("fix nve crushable_nodes nve");
+  command("fix pnve crushable_particles nve");
+  command("velocity ball set 0 0 -5.0");
+  command("compute e crushable_nodes crushable/energy tet");
+  command("thermo_style custom step c_e[4] c_e[11]");
+  for (const auto &l : kTotals) command(l);
+  command("variable dt_elements equal f_tet[7]");
+  command("variable dt_contact equal f_tet[9]");
+  command("run 0 post no");
+  const double pz0 = equal_variable("v_pz");
+  const double m = equal_variable("mass(ball)"), M = equal_variable("mass(plate)");
+  double t_start = -1.0, t_end = -1.0, dt_contact_min = 1e300, dt_elements = 1e300;
+  for (int chunk = 0; chunk < 400 && t_end < 0.0; ++chunk) {
+    command("run 10 post no");
+    const double e_contact = equal_variable("c_e[11]");
+    if (e_contact > 0.0) {
+      if (t_start < 0.0) t_start = equal_variable("time");
+      dt_contact_min = std::min(dt_contact_min, equal_variable("v_dt_contact"));
+      dt_elements = std::min(dt_elements, equal_variable("v_dt_elements"));
+    } else if (t_start >= 0.0) {
+      t_end = equal_variable("time");
+    }
+  }
+  ASSERT_GT(t_start, 0.0) << "no contact";
+  ASSERT_GT(t_end, t_start) << "the sphere did not come off";
+  const double mstar = m * M / (m + M), R = 0.005, v = 5.0;
+  const double t_hertz = 2.868 * std::pow(mstar * mstar / (R * estar * estar * v), 0.2);
+  const double t_contact = t_end - t_start;
+  std::printf("[ hertz    ] contact %.2f us, Hertz %.2f us; rebound %.3f m/s; dt elements %.3e s, contact %.3e s\n",
+              1e6 * t_contact, 1e6 * t_hertz, equal_variable("vcm(ball,z)"), dt_elements, dt_contact_min);
+  // contact time within 15%: the contact radius (0.46 mm) spans about one fine element (0.6 mm)
+  EXPECT_NEAR(t_contact, t_hertz, 0.15 * t_hertz);
+  // momentum conserved; the sphere rebounds, slower (energy left in the plate's vibrations)
+  EXPECT_NEAR(equal_variable("v_pz"), pz0, 1e-12 * m * v);
+  const double rebound = equal_variable("vcm(ball,z)");
+  EXPECT_GT(rebound, 0.5 * v);
+  EXPECT_LT(rebound, v);
+  // the contact did not set the time step
+  EXPECT_GT(dt_contact_min, dt_elements);
+  EXPECT_LT(std::fabs(equal_variable("c_e[4]")), 5e-3);
+}
+
+TEST_F(ContactErosion, ProjectileThroughThinConcretePlate)
+{
+  // tungsten sphere (r = 2.5 mm) at 1000 m/s into a 4 mm SAC-7 plate: contact, erosion and particles
+  // together; no NaN, no lost atom (LAMMPS stops on one), mass and momentum conserved exactly, and
+  // the energy balance (kinetic + internal + contact + removed by conversions) bounded
+  run_lines(set_up(kProjectilePlate, 0.006));
+  command("fix tet crushable_elements crushable/tet material plate " + kSAC7 + " material ball " + kTungsten +
+          " dt/safety 0.5");
+  command("pair_style crushable/contact tet");
+  command("pair_coeff * * 40e9");
+  command("neighbor 0.0002 multi");
+  command("neigh_modify collection/interval 3 0.0006 0.0012 0.01");
+  command("fix nve crushable_nodes nve");
+  command("fix pnve crushable_particles nve");
+  command("velocity ball set 1000 0 0");
+  command("compute e crushable_nodes crushable/energy tet");
+  command("thermo_style custom step c_e[4]");
+  for (const auto &l : kTotals) command(l);
+  command("run 0 post no");
+  const double m0 = equal_variable("v_mtot"), px0 = equal_variable("v_px");
+  command("run 600 post no");
+  const double vx = equal_variable("vcm(ball,x)");
+  EXPECT_TRUE(std::isfinite(vx));
+  EXPECT_LT(vx, 1000.0);
+  EXPECT_GT(vx, 500.0);
+  EXPECT_GT(equal_variable("f_tet[10]"), 100.0) << "too few particles";
+  EXPECT_NEAR(equal_variable("v_mtot"), m0, 1e-13 * m0);
+  EXPECT_NEAR(equal_variable("v_px"), px0, 1e-12 * px0);
+  const double balance = equal_variable("c_e[4]");
+  std::printf("[ perforate] %g particles, ball at %.1f m/s, balance error %.2e, removed by conversions %.3f J\n",
+              equal_variable("f_tet[10]"), vx, balance, equal_variable("c_e[10]"));
+  EXPECT_LT(std::fabs(balance), 5e-3);
+}
+
+TEST_F(ContactErosion, SetUpErrorsAreNamed)
+{
+  run_lines(set_up(kBox, 0.012));
+  command("fix tet crushable_elements crushable/tet material block " + kSteel);
+  expect_error("fix bad crushable_elements crushable/tet material block " + kSteel + " erosion -1",
+               "erosion strain must be > 0 or 'none'");
+  expect_error("fix bad crushable_elements crushable/tet material block " + kSteel + " erosion/altitude 1.5",
+               "erosion/altitude must be in \\[0, 1\\)");
+  expect_error("pair_style crushable/contact", "needs one argument: the ID of a fix crushable/tet");
+  command("pair_style crushable/contact nothere");
+  expect_error("pair_coeff * * -1", "E\\* must be > 0 Pa");
+  command("pair_coeff * * 1e9");
+  expect_error("run 0", "nothere is not the ID of a fix crushable/tet");
+}
