@@ -21,7 +21,8 @@ add_test(NAME gmsh_sphere_on_plate
                  -o ${TEST_BINARY_DATA}/sphere_on_plate.msh -v 2)
 add_test(NAME gmsh_projectile_plate
          COMMAND ${GMSH_PROGRAM} -3 ${TEST_DATA}/projectile_plate.geo -o ${TEST_BINARY_DATA}/projectile_plate.msh -v 2)
-set_tests_properties(gmsh_meshes gmsh_bar gmsh_sphere_on_plate gmsh_projectile_plate PROPERTIES
+add_test(NAME gmsh_cube COMMAND ${GMSH_PROGRAM} -3 ${TEST_DATA}/cube.geo -o ${TEST_BINARY_DATA}/cube.msh -v 2)
+set_tests_properties(gmsh_meshes gmsh_bar gmsh_sphere_on_plate gmsh_projectile_plate gmsh_cube PROPERTIES
                      FIXTURES_SETUP gmsh_meshes)
 
 function(crushable_test_defs target)
@@ -41,6 +42,7 @@ add_executable(test_core
   core/test_metal_parameters.cpp
   core/test_mie_gruneisen.cpp
   core/test_parameter_file.cpp
+  core/test_sph_kernel.cpp
   core/test_tet_adjacency.cpp
   core/test_tet_element.cpp
   core/test_vtu_writer.cpp

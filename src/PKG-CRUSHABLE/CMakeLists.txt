@@ -13,6 +13,7 @@ add_library(crushable_core STATIC
   core/metal_parameters.cpp
   core/mie_gruneisen.cpp
   core/parameter_file.cpp
+  core/sph_kernel.cpp
   core/tensor.cpp
   core/tet_adjacency.cpp
   core/tet_element.cpp
@@ -40,8 +41,10 @@ add_library(crushableplugin MODULE
   crushable_read_mesh.cpp
   fix_crushable_tet.cpp
   fix_crushable_tet_erosion.cpp
+  fix_crushable_tet_particles.cpp
   fix_crushable_vtk.cpp
   pair_crushable_contact.cpp
+  pair_crushable_sph.cpp
 )
 target_link_libraries(crushableplugin PRIVATE crushable_core lammps)
 target_compile_options(crushableplugin PRIVATE -Wall -Wextra)

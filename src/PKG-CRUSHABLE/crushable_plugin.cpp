@@ -11,6 +11,7 @@
 #include "fix_crushable_tet.h"
 #include "fix_crushable_vtk.h"
 #include "pair_crushable_contact.h"
+#include "pair_crushable_sph.h"
 
 using namespace LAMMPS_NS;
 
@@ -34,6 +35,11 @@ Fix *vtk_creator(LAMMPS *lmp, int argc, char **argv)
 Pair *contact_creator(LAMMPS *lmp)
 {
   return new PairCrushableContact(lmp);
+}
+
+Pair *sph_creator(LAMMPS *lmp)
+{
+  return new PairCrushableSph(lmp);
 }
 
 Compute *energy_creator(LAMMPS *lmp, int argc, char **argv)
@@ -85,4 +91,7 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   register_style(lmp, handle, reg, "pair", "crushable/contact",
                  "crushable: frictionless pinball contact of bodies and particles",
                  (lammpsplugin_factory1 *) &contact_creator);
+  register_style(lmp, handle, reg, "pair", "crushable/sph",
+                 "crushable: eroded particles as smoothed particles of their material",
+                 (lammpsplugin_factory1 *) &sph_creator);
 }

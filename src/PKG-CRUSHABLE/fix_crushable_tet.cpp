@@ -69,7 +69,9 @@ FixCrushableTet::FixCrushableTet(LAMMPS *lmp, int narg, char **arg) :
     dt_stable(0.0), comm_pass(CommPass::Mass), nodal_dilatation(false), conduction(false),
     faces_index(-1), dt_conduction(std::numeric_limits<double>::infinity()), erosion_strain(0.5),
     erosion_altitude(0.1), orphans_pending(false), nparticles(0),
-    dt_contact(std::numeric_limits<double>::infinity()), nodes_bit(0), elements_bit(0),
+    dt_contact(std::numeric_limits<double>::infinity()),
+    dt_particles(std::numeric_limits<double>::infinity()), reneighbour_after_conversion(false),
+    nodes_bit(0), elements_bit(0),
     particles_bit(0), surface_bit(0)
 {
   if (narg < 6) utils::missing_cmd_args(FLERR, "fix crushable/tet", error);
@@ -174,6 +176,8 @@ FixCrushableTet::FixCrushableTet(LAMMPS *lmp, int narg, char **arg) :
   restart_global = 1;
   maxexchange = nstate;
   nevery = 1;
+  force_reneighbor = 1;    // see reneighbour_after_conversions
+  next_reneighbor = -1;
 
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
@@ -572,25 +576,29 @@ void FixCrushableTet::element_loop(bool advance)
       x[i][d] = 0.25 * (X[0][d] + X[1][d] + X[2][d] + X[3][d]);
       v[i][d] = 0.25 * (V[0][d] + V[1][d] + V[2][d] + V[3][d]);
     }
-    const crushable::PointScalars s = mat.scalars(st);
-    double *o = peratom[i];
-    o[0] = s.pressure;
-    o[1] = s.damage;
-    o[2] = s.porosity;
-    o[3] = s.temperature;
-    o[4] = s.plastic_strain;
-    o[5] = s.fragment_size;
-    o[6] = s.density;
-    o[7] = s.failed;
-    o[8] = sigma(0, 0);
-    o[9] = sigma(1, 1);
-    o[10] = sigma(2, 2);
-    o[11] = sigma(0, 1);
-    o[12] = sigma(0, 2);
-    o[13] = sigma(1, 2);
-    o[14] = g.volume;
+    write_output(i, mat.scalars(st), sigma, g.volume);
   }
   stop_if_failed();
+}
+
+void FixCrushableTet::write_output(int i, const crushable::PointScalars &s, const Mat3 &sigma, double volume)
+{
+  double *o = peratom[i];
+  o[0] = s.pressure;
+  o[1] = s.damage;
+  o[2] = s.porosity;
+  o[3] = s.temperature;
+  o[4] = s.plastic_strain;
+  o[5] = s.fragment_size;
+  o[6] = s.density;
+  o[7] = s.failed;
+  o[8] = sigma(0, 0);
+  o[9] = sigma(1, 1);
+  o[10] = sigma(2, 2);
+  o[11] = sigma(0, 1);
+  o[12] = sigma(0, 2);
+  o[13] = sigma(1, 2);
+  o[14] = volume;
 }
 
 // Conversion of the eroded elements, then time step control: dt = safety x the smallest stable step
@@ -600,7 +608,7 @@ void FixCrushableTet::end_of_step()
   convert_eroded();
   if (safety <= 0.0) return;
   double dtmin = 0.0;
-  const double mine = std::min({dt_stable, dt_conduction, dt_contact});
+  const double mine = std::min({dt_stable, dt_conduction, dt_contact, dt_particles});
   MPI_Allreduce(&mine, &dtmin, 1, MPI_DOUBLE, MPI_MIN, world);
   if (!std::isfinite(dtmin)) return;
   const double dt = safety * dtmin;
@@ -620,7 +628,7 @@ double FixCrushableTet::compute_vector(int n)
   if (n < 6) mine = energy[n];
   else if (n == 6) mine = dt_stable;
   else if (n == 7) mine = energy[EROSION];
-  else mine = dt_contact;
+  else mine = std::min(dt_contact, dt_particles);
   MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, (n == 6 || n == 8) ? MPI_MIN : MPI_SUM, world);
   return all;
 }

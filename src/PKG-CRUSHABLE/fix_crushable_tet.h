@@ -28,6 +28,7 @@ FixStyle(crushable/tet,FixCrushableTet);
 namespace crushable {
 class ElementMaterial;
 struct TetGeometry;
+struct PointScalars;
 }
 
 namespace LAMMPS_NS {
@@ -72,6 +73,22 @@ class FixCrushableTet : public Fix {
   void report_contact_time_step(double dt) { dt_contact = dt; }
   // contact energy that a conversion releases (counted with the conversions' kinetic energy)
   void add_conversion_energy(double e) { energy[EROSION] += e; }
+
+  // ---- for pair crushable/sph: the material of particle i (fix_crushable_tet_particles.cpp) ----
+  Eigen::Matrix3d particle_stress(int i) const;
+  double particle_density(int i) const;
+  double particle_sound_speed(int i) const;
+  // Advances particle i's material over this step under L; its stress work goes to the balance.
+  void update_particle(int i, const Eigen::Matrix3d &L);
+  // Work of the particles' artificial viscosity (dissipated).
+  void add_particle_dissipation(double e)
+  {
+    energy[WORK] += e;
+    energy[VISCOUS] += e;
+  }
+  void report_particle_time_step(double dt) { dt_particles = dt; }
+  // pair crushable/sph lists particles only: a conversion must be followed by a reneighbouring
+  void reneighbour_after_conversions() { reneighbour_after_conversion = true; }
 
   // layout of a carrier's state: a header, then the material's own state
   enum Header { kMaterial = 0, kErosionStrain, kAltitude0, kContactRadius, kHeader };
@@ -120,6 +137,9 @@ class FixCrushableTet : public Fix {
   bool orphans_pending;           // local nodes left without element, deleted at the next reneighbouring
   bigint nparticles;              // particles made by this fix so far (global)
   double dt_contact;              // stable step of the contact pair on this rank (infinite: none)
+  double dt_particles;            // stable step of the particles' SPH on this rank (infinite: none)
+  bool reneighbour_after_conversion;
+  void write_output(int i, const crushable::PointScalars &s, const Eigen::Matrix3d &sigma, double volume);
   int nodes_bit, elements_bit, particles_bit, surface_bit;
   bool erodes(int i, const crushable::TetGeometry &g, double vol0) const;
   void accumulate_erosion_strain(int i, const Eigen::Matrix3d &L, double dt);

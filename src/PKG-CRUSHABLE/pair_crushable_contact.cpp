@@ -8,7 +8,8 @@
    friction, no damping, potential energy 8/15 E* sqrt(R*) delta^(5/2). Pairs that interact:
      element - element   only of different bodies (atom types) and both on a surface
                          (group crushable_surface: a free face, also one exposed by erosion);
-     particle - anything else (elements of every body, other particles).
+     particle - anything else (elements of every body, other particles; with pair crushable/sph
+                         in hybrid/overlay, particles of one body interact through that alone).
    Between different bodies every sphere has its radius r, before and after its element erodes, so
    a conversion changes no contact across bodies. Within a body a particle overlaps the elements it
    was cut from; there it has a contact radius of its own, which starts at its clearance to its
@@ -46,7 +47,7 @@ using namespace LAMMPS_NS;
 
 PairCrushableContact::PairCrushableContact(LAMMPS *lmp) :
     Pair(lmp), elements(nullptr), estar(nullptr), rmax(0.0), nodes_index(-1), elements_bit(0),
-    particles_bit(0), surface_bit(0), missing_node(0), nbodies(1)
+    particles_bit(0), surface_bit(0), missing_node(0), nbodies(1), sph_active(false)
 {
   single_enable = 0;
   restartinfo = 0;
@@ -136,6 +137,8 @@ void PairCrushableContact::init_style()
   MPI_Allreduce(&rmine, &rmax, 1, MPI_DOUBLE, MPI_MAX, world);
   // size lists: a pair is listed when within r_i + r_j + skin, so small elements list few neighbours
   neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_SIZE);
+  // with pair crushable/sph (hybrid/overlay), particles of one body interact through it alone
+  sph_active = force->pair_match("crushable/sph", 1) != nullptr;
 }
 
 double PairCrushableContact::init_one(int i, int j)
@@ -166,6 +169,7 @@ bool PairCrushableContact::in_contact_set(int i, int j) const
 {
   const int mi = atom->mask[i], mj = atom->mask[j];
   if (!(mi & (elements_bit | particles_bit)) || !(mj & (elements_bit | particles_bit))) return false;
+  if ((mi & particles_bit) && (mj & particles_bit)) return !(sph_active && body(i) == body(j));
   if ((mi & particles_bit) || (mj & particles_bit)) return true;
   return atom->type[i] != atom->type[j] && (mi & surface_bit) && (mj & surface_bit);
 }
@@ -218,15 +222,17 @@ void PairCrushableContact::set_particle_radii()
     const int *jlist = list->firstneigh[i];
     for (int jj = 0; jj < list->numneigh[i]; ++jj) {
       const int j = jlist[jj] & NEIGHMASK;
-      if (!in_contact_set(i, j) || body(i) != body(j)) continue;
+      if (body(i) != body(j) || !(atom->mask[j] & particles_bit)) {
+        if (!in_contact_set(i, j) || body(i) != body(j)) continue;
+      }
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
       const bool new_j = radius[j] == fresh;
-      if (new_i) {
-        r = std::min(r, new_j ? 0.5 * d : d - radius[j]);
-        // as an element, i touched the particles of its body with its pinball: that contact ends
-        if (!new_j && (atom->mask[j] & particles_bit)) released += energy(i, j, atom->radius[i] + radius[j] - d);
-      }
+      // as an element, i touched the particles of its body with its pinball: that contact ends
+      if (new_i && !new_j && (atom->mask[j] & particles_bit))
+        released += energy(i, j, atom->radius[i] + radius[j] - d);
+      if (!in_contact_set(i, j)) continue;    // particles of one body with pair crushable/sph
+      if (new_i) r = std::min(r, new_j ? 0.5 * d : d - radius[j]);
       else gap = std::min(gap, new_j ? 0.0 : d - radius[i] - radius[j]);
     }
     if (!new_i) r = gap > 0.0 ? std::min(atom->radius[i], radius[i] + 0.5 * gap) : radius[i];

@@ -47,6 +47,7 @@ class PairCrushableContact : public Pair {
 
   void allocate();
   int nbodies;                     // bodies of crushable/read_mesh (= the node types)
+  bool sph_active;                 // pair crushable/sph is a sub-style of hybrid/overlay
   int body(int i) const;
   double reach(int i, int j) const;
   double energy(int i, int j, double delta) const;

@@ -14,6 +14,7 @@ namespace {
 const std::string kBox = CRUSHABLE_TEST_BINARY_DATA "/box.msh";
 const std::string kSphereOnPlate = CRUSHABLE_TEST_BINARY_DATA "/sphere_on_plate.msh";
 const std::string kProjectilePlate = CRUSHABLE_TEST_BINARY_DATA "/projectile_plate.msh";
+const std::string kCube = CRUSHABLE_TEST_BINARY_DATA "/cube.msh";
 const std::string kSAC7 = CRUSHABLE_POTENTIALS "/SAC7.crushable";
 const std::string kSteel = CRUSHABLE_POTENTIALS "/steel_4340.crushable";
 const std::string kTungsten = CRUSHABLE_POTENTIALS "/tungsten_alloy.crushable";
@@ -188,13 +189,14 @@ TEST_F(ContactErosion, ElasticSphereOnPlateFollowsHertz)
 TEST_F(ContactErosion, ProjectileThroughThinConcretePlate)
 {
   // tungsten sphere (r = 2.5 mm) at 1000 m/s into a 4 mm SAC-7 plate: contact, erosion and particles
-  // together; no NaN, no lost atom (LAMMPS stops on one), mass and momentum conserved exactly, and
+  // (SPH within a body, pinballs between bodies) together; no NaN, no lost atom (LAMMPS stops on one), mass and momentum conserved exactly, and
   // the energy balance (kinetic + internal + contact + removed by conversions) bounded
   run_lines(set_up(kProjectilePlate, 0.006));
   command("fix tet crushable_elements crushable/tet material plate " + kSAC7 + " material ball " + kTungsten +
           " dt/safety 0.5");
-  command("pair_style crushable/contact tet");
-  command("pair_coeff * * 40e9");
+  command("pair_style hybrid/overlay crushable/contact tet crushable/sph tet");
+  command("pair_coeff * * crushable/contact 40e9");
+  command("pair_coeff * * crushable/sph");
   command("neighbor 0.0002 multi");
   command("neigh_modify collection/interval 3 0.0006 0.0012 0.01");
   command("fix nve crushable_nodes nve");
@@ -219,6 +221,52 @@ TEST_F(ContactErosion, ProjectileThroughThinConcretePlate)
   EXPECT_LT(std::fabs(balance), 5e-3);
 }
 
+// An affine velocity v = A (x - c) on a steel cube; erosion 'now' turns every element into a particle
+// at the first step, 'none' keeps the elements. Returns the smallest and largest sigma_xy of the
+// carriers in the core (away from the surface, where every particle has a full neighbourhood).
+std::vector<double> affine_core_stress(LAMMPS_NS::LAMMPS *l, bool particles)
+{
+  auto lines = set_up(kCube, 0.006);
+  for (const std::string &line :
+       {"fix tet crushable_elements crushable/tet material cube " + kSteel + (particles ? " erosion 1e-12" : " erosion none"),
+        std::string("pair_style crushable/sph tet"), std::string("pair_coeff * *"),
+        std::string("fix nve crushable_nodes nve"), std::string("fix pnve crushable_particles nve"),
+        std::string("variable vx atom 200.0*(y-0.01)+100.0*(x-0.01)"),
+        std::string("variable vy atom -50.0*(x-0.01)+70.0*(z-0.01)"),
+        std::string("variable vz atom 30.0*(y-0.01)-110.0*(z-0.01)"),
+        std::string("velocity crushable_nodes set v_vx v_vy v_vz"), std::string("timestep 1e-9"),
+        std::string("region core block 0.007 0.013 0.007 0.013 0.007 0.013 units box"),
+        std::string("group core region core"), std::string("group core_carriers intersect core crushable_elements"),
+        std::string("compute hi core_carriers reduce max f_tet[12]"),
+        std::string("compute lo core_carriers reduce min f_tet[12]"), std::string("thermo_style custom step c_hi c_lo"),
+        // the particles spend their first step being made: they see 3 steps of L, the elements 3
+        std::string(particles ? "run 4 post no" : "run 3 post no"), std::string("variable hi equal c_hi"),
+        std::string("variable lo equal c_lo"), std::string("variable n equal f_tet[10]")})
+    lines.push_back(line);
+  for (const auto &line : lines) l->input->one(line);
+  return {l->input->variable->compute_equal("v_lo"), l->input->variable->compute_equal("v_hi"),
+          l->input->variable->compute_equal("v_n")};
+}
+
+TEST_F(ContactErosion, ParticlesKeepTheirMaterial)
+{
+  // the particles' velocity gradient is exact for a linear field, so a particle in the core takes
+  // the same stress increments as an element would: sigma_xy = G (200 - 50) dt per step
+  const auto elements = affine_core_stress(lmp, false);
+  delete lmp;
+  LAMMPS_NS::LAMMPS::argv args = {"crushable_test", "-log", "none", "-echo", "none", "-screen", "none", "-nocite"};
+  lmp = new LAMMPS_NS::LAMMPS(args, MPI_COMM_WORLD);
+  command("plugin load " CRUSHABLE_PLUGIN_FILE);
+  const auto particles = affine_core_stress(lmp, true);
+  ASSERT_GT(particles[2], 0.0) << "no particles";
+  EXPECT_EQ(equal_variable("count(crushable_elements)"), 0.0);
+  const double expected = 3.0 * 81.8e9 * 150.0 * 1e-9 / 2.0 * 2.0;    // 2 G D_xy dt, D_xy = 75 /s
+  EXPECT_NEAR(elements[1], expected, 1e-3 * expected);
+  // the core's particles agree with the elements within the velocity changes of three steps
+  EXPECT_NEAR(particles[0], elements[0], 2e-3 * expected);
+  EXPECT_NEAR(particles[1], elements[1], 2e-3 * expected);
+}
+
 TEST_F(ContactErosion, SetUpErrorsAreNamed)
 {
   run_lines(set_up(kBox, 0.012));
@@ -232,4 +280,6 @@ TEST_F(ContactErosion, SetUpErrorsAreNamed)
   expect_error("pair_coeff * * -1", "E\\* must be > 0 Pa");
   command("pair_coeff * * 1e9");
   expect_error("run 0", "nothere is not the ID of a fix crushable/tet");
+  expect_error("pair_style crushable/sph tet eta 5", "eta must be in \\[0.8, 3\\]");
+  expect_error("pair_style crushable/sph tet wrong", "unknown or incomplete keyword 'wrong'");
 }

@@ -103,6 +103,12 @@ class ConcreteMaterial : public ElementMaterial {
   {
     const ConcreteState s = unpack_concrete(state);
     const double JE = s.FE.determinant();
+    // Beyond 1% of elastic dilatation the concrete has failed in tension (D = 1 at p = -T_bar
+    // sigma_0 comes at a dilatation near 1e-4) and carries no pressure; the cubic of (59) then says
+    // nothing about wave speed, and its mu_bar^2 term grows without bound as a particle of debris
+    // spreads (its density m / V, pores included, falling with it): such material has the wave
+    // speed of the intact matrix, sqrt((K_E + 4/3 G (1 - D)) / rho_0).
+    if (JE > 1.01) return std::sqrt((m_.K_E + 4.0 / 3.0 * m_.G * (1.0 - s.D)) / m_.rho_0);
     const double K = std::max(concrete_tangent_bulk(m_, JE, s.phi), m_.K_E);
     return std::sqrt((K + 4.0 / 3.0 * m_.G * (1.0 - s.D)) / concrete_density(m_, s));
   }

@@ -1,0 +1,54 @@
+/* ----------------------------------------------------------------------
+   crushable: fix crushable/tet, the material of the particles (the state an element had when it
+   eroded goes on under the velocity gradient that pair crushable/sph measures around the particle).
+------------------------------------------------------------------------- */
+
+#include "fix_crushable_tet.h"
+
+#include "core/element_material.h"
+
+#include "atom.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+using crushable::Mat3;
+
+Mat3 FixCrushableTet::particle_stress(int i) const
+{
+  return bodies[static_cast<int>(state[i][kMaterial]) - 1].material->stress(&state[i][kHeader]);
+}
+
+double FixCrushableTet::particle_density(int i) const
+{
+  return bodies[static_cast<int>(state[i][kMaterial]) - 1].material->scalars(&state[i][kHeader]).density;
+}
+
+double FixCrushableTet::particle_sound_speed(int i) const
+{
+  return bodies[static_cast<int>(state[i][kMaterial]) - 1].material->sound_speed(&state[i][kHeader]);
+}
+
+// As element_loop does for an element: stress work by the trapezoidal rule on the particle's volume
+// m / rho, the dissipations of the model, and the per-atom output.
+void FixCrushableTet::update_particle(int i, const Mat3 &L)
+{
+  const auto &mat = *bodies[static_cast<int>(state[i][kMaterial]) - 1].material;
+  double *st = &state[i][kHeader];
+  const double dt = update->dt;
+  const double t_start = update->atime + (update->ntimestep - update->atimestep - 1) * dt;
+  const Mat3 sigma_old = mat.stress(st);
+  const crushable::PointResult r = mat.update(st, L, dt, t_start);
+  if (!r.reliable) {
+    fail(fmt::format("fix crushable/tet: the material update of particle {} failed at step {} "
+                     "(non-physical state)", atom->tag[i], update->ntimestep));
+    return;
+  }
+  const crushable::PointScalars s = mat.scalars(st);
+  const double volume = atom->rmass[i] / s.density;
+  energy[WORK] += dt * volume * crushable::ddot(0.5 * (sigma_old + r.sigma), crushable::sym(L));
+  energy[PLASTIC] += volume * r.plastic_work;
+  energy[DAMAGE_HEAT] += volume * r.damage_heat;
+  energy[FRACTURE] += volume * r.fracture_energy;
+  energy[COMPACTION] += volume * r.compaction_work;
+  write_output(i, s, r.sigma, volume);
+}

@@ -1,0 +1,283 @@
+/* ----------------------------------------------------------------------
+   crushable: pair crushable/sph fix-ID keyword value ... (see doc/pair_crushable_sph.rst).
+
+   The particles of one body (group crushable_particles, fix crushable/tet fix-ID) form a continuum
+   of smoothed particles, as the particles of EPIC's GPA do: each keeps the material state its
+   element had, the cubic-spline kernel of support 2h with h = eta V_0^(1/3) (V_0 the element's
+   reference volume) gives it a velocity gradient, normalised so that it is exact for any linear
+   velocity field (core/sph_kernel.h), and the material model advances its state under that L as it
+   did in the element: failed concrete carries pressure only, intact material keeps its strength.
+   The forces are the symmetric SPH form
+       f_i = sum_j m_i m_j (sigma_i / rho_i^2 + sigma_j / rho_j^2 - Pi_ij I) grad_i W_ij(h_ij),
+   h_ij = (h_i + h_j)/2, with Monaghan's artificial viscosity Pi_ij; each pair's two forces are
+   equal and opposite, so linear momentum is conserved. Particles of different bodies, and particles
+   and elements, touch through pair crushable/contact (pair_style hybrid/overlay).
+   Order in a step: kernel sums and material update of the local particles, forward communication
+   of stress, density, mass and sound speed, then the forces.
+------------------------------------------------------------------------- */
+
+#include "pair_crushable_sph.h"
+
+#include "crushable_mesh_arrays.h"
+#include "fix_crushable_tet.h"
+
+#include "core/sph_kernel.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "group.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+using namespace LAMMPS_NS;
+using crushable::Mat3;
+using Vec3 = Eigen::Vector3d;
+
+namespace {
+// h = eta V_0^(1/3) from the pinball radius r = (3 V_0 / 4 pi)^(1/3) that read_mesh stores
+constexpr double kVolumeOfRadius = 1.6119919540164696;    // (4 pi / 3)^(1/3)
+}
+
+PairCrushableSph::PairCrushableSph(LAMMPS *lmp) :
+    Pair(lmp), elements(nullptr), eta(1.3), alpha(1.0), beta(2.0), nbodies(1), hmax(0.0),
+    particles_bit(0), comm_size(kData)
+{
+  single_enable = 0;
+  restartinfo = 0;
+  comm_forward = kData;
+  no_virial_fdotr_compute = 1;
+  finitecutflag = 1;    // 'neighbor multi' with 'neigh_modify collection/interval' sorts by radius
+}
+
+PairCrushableSph::~PairCrushableSph()
+{
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+  }
+}
+
+void PairCrushableSph::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes + 1;
+  memory->create(setflag, n, n, "pair:setflag");
+  memory->create(cutsq, n, n, "pair:cutsq");
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) setflag[i][j] = 0;
+}
+
+// pair_style crushable/sph fix-ID [eta value] [viscosity alpha beta]
+void PairCrushableSph::settings(int narg, char **arg)
+{
+  if (narg < 1) error->all(FLERR, "pair_style crushable/sph needs the ID of a fix crushable/tet");
+  if (strcmp(update->unit_style, "si") != 0)
+    error->all(FLERR, "pair_style crushable/sph requires 'units si' (the crushable package works in SI "
+                      "units throughout); the input has 'units {}'", update->unit_style);
+  fix_id = arg[0];
+  for (int iarg = 1; iarg < narg;) {
+    const std::string key = arg[iarg];
+    if (key == "eta" && iarg + 1 < narg) {
+      eta = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(eta >= 0.8 && eta <= 3.0))
+        error->all(FLERR, "pair_style crushable/sph: eta must be in [0.8, 3] (h = eta V0^(1/3)), got {}", eta);
+      iarg += 2;
+    } else if (key == "viscosity" && iarg + 2 < narg) {
+      alpha = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      beta = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (alpha < 0.0 || beta < 0.0)
+        error->all(FLERR, "pair_style crushable/sph: viscosity coefficients must be >= 0");
+      iarg += 3;
+    } else {
+      error->all(FLERR, "pair_style crushable/sph: unknown or incomplete keyword '{}'; expected "
+                        "'eta value' or 'viscosity alpha beta'", key);
+    }
+  }
+}
+
+// pair_coeff I J: no coefficients, the material files of fix crushable/tet say everything
+void PairCrushableSph::coeff(int narg, char **arg)
+{
+  if (narg != 2) error->all(FLERR, "pair_coeff for crushable/sph takes only the two type ranges I J");
+  if (!allocated) allocate();
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  for (int i = ilo; i <= ihi; ++i)
+    for (int j = std::max(jlo, i); j <= jhi; ++j) setflag[i][j] = 1;
+}
+
+void PairCrushableSph::init_style()
+{
+  auto *fix = modify->get_fix_by_id(fix_id);
+  if (!fix || strcmp(fix->style, "crushable/tet") != 0)
+    error->all(FLERR, "pair_style crushable/sph: {} is not the ID of a fix crushable/tet", fix_id);
+  elements = dynamic_cast<FixCrushableTet *>(fix);
+  if (!force->newton_pair) error->all(FLERR, "pair_style crushable/sph needs 'newton on'");
+  if (!comm->ghost_velocity) error->all(FLERR, "pair_style crushable/sph needs 'comm_modify vel yes'");
+  if (group->find(CrushableMesh::kParticlesGroup) < 0)
+    error->all(FLERR, "pair_style crushable/sph: no mesh; use crushable/read_mesh first");
+  particles_bit = group->bitmask[group->find(CrushableMesh::kParticlesGroup)];
+  const int nodes_bit = group->bitmask[group->find(CrushableMesh::kNodesGroup)];
+  const int carriers_bit = group->bitmask[group->find(CrushableMesh::kElementsGroup)] | particles_bit;
+  int mine_types = 0;
+  double rmine = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (atom->mask[i] & nodes_bit) mine_types = std::max(mine_types, atom->type[i]);
+    if (atom->mask[i] & carriers_bit) rmine = std::max(rmine, atom->radius[i]);
+  }
+  MPI_Allreduce(&mine_types, &nbodies, 1, MPI_INT, MPI_MAX, world);
+  if (nbodies < 1) error->all(FLERR, "pair_style crushable/sph: the mesh has no nodes");
+  double rmax = 0.0;
+  MPI_Allreduce(&rmine, &rmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  hmax = eta * kVolumeOfRadius * rmax;
+  neighbor->add_request(this, NeighConst::REQ_FULL);
+  elements->reneighbour_after_conversions();    // new particles enter the list
+}
+
+// particles of body b have atom type 2 nbodies + b + 1 (crushable/read_mesh)
+double PairCrushableSph::init_one(int i, int j)
+{
+  const bool particles = (i - 1) / nbodies == 2 && (j - 1) / nbodies == 2;
+  return particles ? 2.0 * hmax : 0.0;
+}
+
+double PairCrushableSph::radii2cut(double ri, double rj)
+{
+  return eta * kVolumeOfRadius * (ri + rj);
+}
+
+bool PairCrushableSph::interact(int i, int j) const
+{
+  return (atom->mask[i] & particles_bit) && (atom->mask[j] & particles_bit) &&
+         (atom->type[i] - 1) % nbodies == (atom->type[j] - 1) % nbodies;
+}
+
+// this step's values of local particle i
+void PairCrushableSph::fill(int i)
+{
+  double *d = &data[kData * i];
+  const Mat3 s = elements->particle_stress(i);
+  d[0] = s(0, 0);
+  d[1] = s(1, 1);
+  d[2] = s(2, 2);
+  d[3] = s(0, 1);
+  d[4] = s(0, 2);
+  d[5] = s(1, 2);
+  d[6] = elements->particle_density(i);
+  d[7] = atom->rmass[i];
+  d[8] = elements->particle_sound_speed(i);
+  d[9] = eta * kVolumeOfRadius * atom->radius[i];
+}
+
+void PairCrushableSph::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  const int nall = atom->nlocal + atom->nghost;
+  data.assign(static_cast<std::size_t>(kData) * nall, 0.0);
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    if (atom->mask[i] & particles_bit) fill(i);
+  }
+  comm_size = kData;
+  comm->forward_comm(this);
+
+  double **x = atom->x, **v = atom->v, **f = atom->f;
+  // 1. velocity gradient and material update of the local particles
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    if (!(atom->mask[i] & particles_bit)) continue;
+    Mat3 A = Mat3::Zero(), K = Mat3::Zero();
+    int count = 0;
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!interact(i, j)) continue;
+      const double *dj = &data[kData * j];
+      const Vec3 xij(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
+      const double r = xij.norm(), h = 0.5 * (data[kData * i + 9] + dj[9]);
+      if (!(r > 0.0) || r >= 2.0 * h) continue;
+      const Vec3 grad = crushable::cubic_spline_derivative(r, h) / r * xij;
+      const double Vj = dj[7] / dj[6];
+      const Vec3 vji(v[j][0] - v[i][0], v[j][1] - v[i][1], v[j][2] - v[i][2]);
+      A += Vj * vji * grad.transpose();
+      K -= Vj * xij * grad.transpose();
+      ++count;
+    }
+    elements->update_particle(i, crushable::corrected_velocity_gradient(A, K, count));
+    fill(i);
+  }
+  comm->forward_comm(this);
+
+  // 2. forces, artificial viscosity, stable step
+  double dissipated = 0.0, dt_min = std::numeric_limits<double>::infinity();
+  const double dt = update->dt;
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    if (!(atom->mask[i] & particles_bit)) continue;
+    const double *di = &data[kData * i];
+    Mat3 si;
+    si << di[0], di[3], di[4], di[3], di[1], di[5], di[4], di[5], di[2];
+    const Mat3 ai = si / (di[6] * di[6]);
+    Vec3 fi = Vec3::Zero();
+    double vmax = 0.0;
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!interact(i, j)) continue;
+      const double *dj = &data[kData * j];
+      const Vec3 xij(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
+      const double r = xij.norm(), h = 0.5 * (di[9] + dj[9]);
+      if (!(r > 0.0) || r >= 2.0 * h) continue;
+      const Vec3 grad = crushable::cubic_spline_derivative(r, h) / r * xij;
+      Mat3 sj;
+      sj << dj[0], dj[3], dj[4], dj[3], dj[1], dj[5], dj[4], dj[5], dj[2];
+      const Vec3 vij(v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]);
+      const double approach = vij.dot(xij);
+      double pi_ij = 0.0;
+      if (approach < 0.0) {
+        const double mu = h * approach / (r * r + 0.01 * h * h);
+        pi_ij = (-alpha * 0.5 * (di[8] + dj[8]) * mu + beta * mu * mu) / (0.5 * (di[6] + dj[6]));
+      }
+      const double mm = di[7] * dj[7];
+      fi += mm * ((ai + sj / (dj[6] * dj[6])) * grad - pi_ij * grad);
+      dissipated += 0.5 * dt * mm * pi_ij * vij.dot(grad);
+      vmax = std::max(vmax, vij.norm());
+    }
+    for (int d = 0; d < 3; ++d) f[i][d] += fi[d];
+    // CFL: 0.6 h / (c + |v_ij|); with fix crushable/tet's dt/safety 0.5, Monaghan's 0.3
+    dt_min = std::min(dt_min, 0.6 * di[9] / (di[8] + vmax));
+  }
+  elements->add_particle_dissipation(dissipated);
+  elements->report_particle_time_step(dt_min);
+}
+
+int PairCrushableSph::pack_forward_comm(int n, int *list_, double *buf, int, int *)
+{
+  int m = 0;
+  for (int k = 0; k < n; ++k)
+    for (int c = 0; c < comm_size; ++c) buf[m++] = data[kData * list_[k] + c];
+  return m;
+}
+
+void PairCrushableSph::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int k = first; k < first + n; ++k)
+    for (int c = 0; c < comm_size; ++c) data[kData * k + c] = buf[m++];
+}
+
+double PairCrushableSph::memory_usage()
+{
+  return static_cast<double>(data.capacity()) * sizeof(double);
+}

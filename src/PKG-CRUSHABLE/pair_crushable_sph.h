@@ -1,0 +1,59 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   crushable: pair crushable/sph, the particles that eroded elements become, as a continuum of
+   smoothed particles of their own material (doc/pair_crushable_sph.rst).
+------------------------------------------------------------------------- */
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(crushable/sph,PairCrushableSph);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_CRUSHABLE_SPH_H
+#define LMP_PAIR_CRUSHABLE_SPH_H
+
+#include "pair.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixCrushableTet;
+
+class PairCrushableSph : public Pair {
+ public:
+  PairCrushableSph(class LAMMPS *);
+  ~PairCrushableSph() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  // support 2 h_ij of two particles of pinball radii ri, rj (for 'neighbor multi')
+  double radii2cut(double ri, double rj) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  double memory_usage() override;
+
+ private:
+  std::string fix_id;
+  FixCrushableTet *elements;
+  double eta;                  // h = eta V_0^(1/3)
+  double alpha, beta;          // Monaghan's artificial viscosity
+  int nbodies;                 // bodies of crushable/read_mesh (= the node types)
+  double hmax;                 // largest smoothing length (m)
+  int particles_bit;
+  // per local+ghost particle, this step: stress (xx yy zz xy xz yz), density, mass, sound speed, h
+  std::vector<double> data;
+  static constexpr int kData = 10;
+  int comm_size;               // values the next forward communication carries
+
+  void allocate();
+  bool interact(int i, int j) const;
+  void fill(int i);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
