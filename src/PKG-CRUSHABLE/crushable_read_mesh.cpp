@@ -263,6 +263,8 @@ void CrushableReadMesh::command(int narg, char **arg)
       if (nb < 0) atom->mask[n] |= surface_bit;    // a face on the body's boundary
     }
     atom->dvector[conn.volume][n] = table.tet_volume[e];
+    // the pinball of pair crushable/contact; interior elements need theirs too: a particle's
+    // contact radius grows only as far as every element of its body lets it
     if (atom->radius_flag) atom->radius[n] = std::cbrt(3.0 * table.tet_volume[e] / (4.0 * MY_PI));
     if (atom->rmass_flag) atom->rmass[n] = 0.0;    // the element's mass lives on its nodes
   }

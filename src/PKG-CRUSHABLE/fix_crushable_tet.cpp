@@ -70,8 +70,7 @@ FixCrushableTet::FixCrushableTet(LAMMPS *lmp, int narg, char **arg) :
     faces_index(-1), dt_conduction(std::numeric_limits<double>::infinity()), erosion_strain(0.5),
     erosion_altitude(0.1), orphans_pending(false), nparticles(0),
     dt_contact(std::numeric_limits<double>::infinity()),
-    dt_particles(std::numeric_limits<double>::infinity()), reneighbour_after_conversion(false),
-    nodes_bit(0), elements_bit(0),
+    dt_particles(std::numeric_limits<double>::infinity()), nodes_bit(0), elements_bit(0),
     particles_bit(0), surface_bit(0)
 {
   if (narg < 6) utils::missing_cmd_args(FLERR, "fix crushable/tet", error);
@@ -176,7 +175,7 @@ FixCrushableTet::FixCrushableTet(LAMMPS *lmp, int narg, char **arg) :
   restart_global = 1;
   maxexchange = nstate;
   nevery = 1;
-  force_reneighbor = 1;    // see reneighbour_after_conversions
+  force_reneighbor = 1;    // after conversions (fix_crushable_tet_erosion.cpp)
   next_reneighbor = -1;
 
   grow_arrays(atom->nmax);
@@ -197,7 +196,12 @@ FixCrushableTet::~FixCrushableTet()
 // restore its per-atom values; creating it here (not in the constructor) is safe for Modify.
 void FixCrushableTet::post_constructor()
 {
-  CrushableMesh::find_connectivity(lmp, true);
+  // the indices also serve the pair styles, whose init_style runs before this fix's init
+  const auto conn = CrushableMesh::find_connectivity(lmp, true);
+  nodes_index = conn.nodes;
+  body_index = conn.body;
+  volume_index = conn.volume;
+  faces_index = conn.faces;
 }
 
 int FixCrushableTet::setmask()
@@ -228,6 +232,7 @@ void FixCrushableTet::init()
   elements_bit = group->bitmask[group->find(CrushableMesh::kElementsGroup)];
   particles_bit = group->bitmask[group->find(CrushableMesh::kParticlesGroup)];
   surface_bit = group->bitmask[group->find(CrushableMesh::kSurfaceGroup)];
+
   assign_materials();
 }
 
@@ -341,6 +346,29 @@ void FixCrushableTet::stop_if_failed()
   MPI_Bcast(message.data(), len, MPI_CHAR, first, world);
   failure.clear();
   error->all(FLERR, "{}", message);
+}
+
+// From the carriers' types and bodies (the nodes may all be gone).
+int FixCrushableTet::body_count()
+{
+  const auto conn = CrushableMesh::find_connectivity(lmp, false);
+  const int ielements = group->find(CrushableMesh::kElementsGroup);
+  const int iparticles = group->find(CrushableMesh::kParticlesGroup);
+  if (!conn.found() || ielements < 0 || iparticles < 0)
+    error->all(FLERR, "fix crushable/tet: no mesh; use crushable/read_mesh first");
+  int mine = 0, all = 0;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const int above = atom->type[i] - atom->ivector[conn.body][i] - 1;
+    if (atom->mask[i] & group->bitmask[ielements]) mine = std::max(mine, above);
+    else if (atom->mask[i] & group->bitmask[iparticles]) mine = std::max(mine, above / 2);
+  }
+  MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MAX, world);
+  return all;
+}
+
+double FixCrushableTet::reference_volume(int i) const
+{
+  return atom->dvector[volume_index][i];
 }
 
 double FixCrushableTet::carrier_mass(int i) const

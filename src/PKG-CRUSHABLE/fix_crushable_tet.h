@@ -65,8 +65,13 @@ class FixCrushableTet : public Fix {
   double memory_usage() override;
 
   // ---- for pair crushable/contact ----
-  // Mass of element or particle i (rho_0 V_0).
+  // Mass of element or particle i (rho_0 V_0), and its reference volume V_0.
   double carrier_mass(int i) const;
+  double reference_volume(int i) const;
+  // Bodies of crushable/read_mesh: nodes of body b (0-based) have atom type b + 1, its elements
+  // nbodies + b + 1, its particles 2 nbodies + b + 1.
+  // Collective; pair styles call it from init_style, before this fix's init.
+  int body_count();
   // Contact radius of particle i; kNewParticle until the contact pair first sets it.
   double &contact_radius(int i) { return state[i][kContactRadius]; }
   static constexpr double kNewParticle = -1.0e300;
@@ -87,8 +92,6 @@ class FixCrushableTet : public Fix {
     energy[VISCOUS] += e;
   }
   void report_particle_time_step(double dt) { dt_particles = dt; }
-  // pair crushable/sph lists particles only: a conversion must be followed by a reneighbouring
-  void reneighbour_after_conversions() { reneighbour_after_conversion = true; }
 
   // layout of a carrier's state: a header, then the material's own state
   enum Header { kMaterial = 0, kErosionStrain, kAltitude0, kContactRadius, kHeader };
@@ -138,7 +141,6 @@ class FixCrushableTet : public Fix {
   bigint nparticles;              // particles made by this fix so far (global)
   double dt_contact;              // stable step of the contact pair on this rank (infinite: none)
   double dt_particles;            // stable step of the particles' SPH on this rank (infinite: none)
-  bool reneighbour_after_conversion;
   void write_output(int i, const crushable::PointScalars &s, const Eigen::Matrix3d &sigma, double volume);
   int nodes_bit, elements_bit, particles_bit, surface_bit;
   bool erodes(int i, const crushable::TetGeometry &g, double vol0) const;

@@ -8,9 +8,8 @@
    remaining elements (so each node gives up exactly the element's quarter, at its own velocity:
    mass and momentum are conserved to round-off); nodes left with no element stop, leave every group
    and are deleted at the next reneighbouring. The new groups and types go to the ghost copies at
-   once (forward communication), so that the contact needs no reneighbouring: its lists already
-   hold the carrier, at its place and with its radius. Pair crushable/sph lists particles alone and
-   asks for a reneighbouring at the next step.
+   once (forward communication), and the fix asks for a reneighbouring at the next step, so that
+   pair crushable/sph, which lists particles only, sees the new ones.
 ------------------------------------------------------------------------- */
 
 #include "fix_crushable_tet.h"
@@ -27,6 +26,7 @@
 
 #include <cmath>
 #include <vector>
+
 
 using namespace LAMMPS_NS;
 using crushable::Vec3d;
@@ -102,7 +102,7 @@ void FixCrushableTet::convert_eroded()
       for (int d = 0; d < 3; ++d) f[i][d] *= rmass[i] / old_mass[i];
   comm_pass = CommPass::Flags;    // new particles and surface elements, orphans, on the ghosts
   comm->forward_comm(this, 2);
-  if (reneighbour_after_conversion) next_reneighbor = update->ntimestep + 1;
+  next_reneighbor = update->ntimestep + 1;    // new particles into pair crushable/sph's list
 }
 
 // The face neighbours of eroded elements, some of them ghosts here, join crushable_surface on their

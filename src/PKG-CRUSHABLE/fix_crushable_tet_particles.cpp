@@ -28,8 +28,9 @@ double FixCrushableTet::particle_sound_speed(int i) const
   return bodies[static_cast<int>(state[i][kMaterial]) - 1].material->sound_speed(&state[i][kHeader]);
 }
 
-// As element_loop does for an element: stress work by the trapezoidal rule on the particle's volume
-// m / rho, the dissipations of the model, and the per-atom output.
+// As element_loop does for an element: stress work by the trapezoidal rule, the dissipations of the
+// model, and the per-atom output. The volume is the reference volume V_0 that pair crushable/sph
+// uses as the particle's quadrature weight, so that the work matches the SPH forces.
 void FixCrushableTet::update_particle(int i, const Mat3 &L)
 {
   const auto &mat = *bodies[static_cast<int>(state[i][kMaterial]) - 1].material;
@@ -44,7 +45,7 @@ void FixCrushableTet::update_particle(int i, const Mat3 &L)
     return;
   }
   const crushable::PointScalars s = mat.scalars(st);
-  const double volume = atom->rmass[i] / s.density;
+  const double volume = atom->dvector[volume_index][i];
   energy[WORK] += dt * volume * crushable::ddot(0.5 * (sigma_old + r.sigma), crushable::sym(L));
   energy[PLASTIC] += volume * r.plastic_work;
   energy[DAMAGE_HEAT] += volume * r.damage_heat;

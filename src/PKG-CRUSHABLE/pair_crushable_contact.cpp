@@ -8,8 +8,9 @@
    friction, no damping, potential energy 8/15 E* sqrt(R*) delta^(5/2). Pairs that interact:
      element - element   only of different bodies (atom types) and both on a surface
                          (group crushable_surface: a free face, also one exposed by erosion);
-     particle - anything else (elements of every body, other particles; with pair crushable/sph
-                         in hybrid/overlay, particles of one body interact through that alone).
+     particle - element  elements of every body;
+     particle - particle with pair crushable/sph in hybrid/overlay, particles of one body
+                         interact through that alone.
    Between different bodies every sphere has its radius r, before and after its element erodes, so
    a conversion changes no contact across bodies. Within a body a particle overlaps the elements it
    was cut from; there it has a contact radius of its own, which starts at its clearance to its
@@ -27,6 +28,7 @@
 #include "fix_crushable_tet.h"
 
 #include "atom.h"
+#include "math_const.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -44,6 +46,7 @@
 #include <limits>
 
 using namespace LAMMPS_NS;
+using MathConst::MY_PI;
 
 PairCrushableContact::PairCrushableContact(LAMMPS *lmp) :
     Pair(lmp), elements(nullptr), estar(nullptr), rmax(0.0), nodes_index(-1), elements_bit(0),
@@ -118,22 +121,14 @@ void PairCrushableContact::init_style()
   elements_bit = group->bitmask[group->find(CrushableMesh::kElementsGroup)];
   particles_bit = group->bitmask[group->find(CrushableMesh::kParticlesGroup)];
   surface_bit = group->bitmask[group->find(CrushableMesh::kSurfaceGroup)];
-  const int nodes_bit = group->bitmask[group->find(CrushableMesh::kNodesGroup)];
 
-  // node types carry no pinball; the cut-off of every other type pair is 2 rmax
-  std::vector<int> mine(atom->ntypes + 1, 0);
+  // node types carry no pinball; the cut-off of every other type pair is 2 rmax, rmax over every
+  // element, also the interior ones that erosion may expose later
   double rmine = 0.0;
-  for (int i = 0; i < atom->nlocal; ++i) {
-    if (atom->mask[i] & nodes_bit) mine[atom->type[i]] = 1;
-    if (atom->mask[i] & (elements_bit | particles_bit)) rmine = std::max(rmine, atom->radius[i]);
-  }
-  node_type.assign(atom->ntypes + 1, 0);
-  MPI_Allreduce(mine.data(), node_type.data(), atom->ntypes + 1, MPI_INT, MPI_MAX, world);
-  // crushable/read_mesh's types: nodes of body b are b + 1, its elements nbodies + b + 1, its
-  // particles 2 nbodies + b + 1
-  nbodies = 0;
-  for (int t = 1; t <= atom->ntypes; ++t)
-    if (node_type[t]) nbodies = t;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->mask[i] & (elements_bit | particles_bit))
+      rmine = std::max(rmine, std::cbrt(3.0 * elements->reference_volume(i) / (4.0 * MY_PI)));
+  nbodies = std::max(1, elements->body_count());
   MPI_Allreduce(&rmine, &rmax, 1, MPI_DOUBLE, MPI_MAX, world);
   // size lists: a pair is listed when within r_i + r_j + skin, so small elements list few neighbours
   neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_SIZE);
@@ -148,7 +143,7 @@ double PairCrushableContact::init_one(int i, int j)
     estar[i][j] = estar[j][i];
   }
   estar[j][i] = estar[i][j];
-  if (node_type[i] || node_type[j]) return 0.0;
+  if ((i - 1) / nbodies == 0 || (j - 1) / nbodies == 0) return 0.0;    // node types
   return 2.0 * rmax;
 }
 

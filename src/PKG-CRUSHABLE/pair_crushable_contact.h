@@ -38,7 +38,6 @@ class PairCrushableContact : public Pair {
   std::string fix_id;
   FixCrushableTet *elements;
   double **estar;                  // effective modulus E* of each type pair (Pa)
-  std::vector<int> node_type;      // 1 for the atom types of mesh nodes (no contact)
   double rmax;                     // largest pinball radius (m)
   std::vector<double> radius;      // contact radius of every local+ghost carrier, this step
   int nodes_index;                 // custom array i2_crushable_nodes

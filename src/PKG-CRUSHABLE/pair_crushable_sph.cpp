@@ -7,13 +7,17 @@
    reference volume) gives it a velocity gradient, normalised so that it is exact for any linear
    velocity field (core/sph_kernel.h), and the material model advances its state under that L as it
    did in the element: failed concrete carries pressure only, intact material keeps its strength.
-   The forces are the symmetric SPH form
-       f_i = sum_j m_i m_j (sigma_i / rho_i^2 + sigma_j / rho_j^2 - Pi_ij I) grad_i W_ij(h_ij),
-   h_ij = (h_i + h_j)/2, with Monaghan's artificial viscosity Pi_ij; each pair's two forces are
-   equal and opposite, so linear momentum is conserved. Particles of different bodies, and particles
+   The quadrature weight of a particle is its reference volume V_0 (as in total-Lagrangian SPH):
+   the current density m / V of a particle of spreading debris falls towards zero, and weights
+   m / rho would blow its kernel sums up. The forces are the symmetric SPH form in volumes,
+       f_i = sum_j V_i V_j (sigma_i + sigma_j - q_ij I) grad_i W_ij(h_ij),   h_ij = (h_i + h_j)/2,
+   with Monaghan's artificial viscosity as a pressure q_ij = rho (-alpha c mu + beta mu^2) of the
+   reference density rho; each pair's two forces are equal and opposite, so linear momentum is
+   conserved, and with the particles' work V_0 sigma : D (fix crushable/tet) the uncorrected
+   gradient would conserve energy exactly. Particles of different bodies, and particles
    and elements, touch through pair crushable/contact (pair_style hybrid/overlay).
    Order in a step: kernel sums and material update of the local particles, forward communication
-   of stress, density, mass and sound speed, then the forces.
+   of stress, V_0, mass and sound speed, then the forces.
 ------------------------------------------------------------------------- */
 
 #include "pair_crushable_sph.h"
@@ -44,8 +48,8 @@ using crushable::Mat3;
 using Vec3 = Eigen::Vector3d;
 
 namespace {
-// h = eta V_0^(1/3) from the pinball radius r = (3 V_0 / 4 pi)^(1/3) that read_mesh stores
-constexpr double kVolumeOfRadius = 1.6119919540164696;    // (4 pi / 3)^(1/3)
+// V_0^(1/3) of the pinball radius r = (3 V_0 / 4 pi)^(1/3) of read_mesh: (4 pi / 3)^(1/3) r
+constexpr double kVolumeOfRadius = 1.6119919540164696;
 }
 
 PairCrushableSph::PairCrushableSph(LAMMPS *lmp) :
@@ -128,21 +132,15 @@ void PairCrushableSph::init_style()
   if (group->find(CrushableMesh::kParticlesGroup) < 0)
     error->all(FLERR, "pair_style crushable/sph: no mesh; use crushable/read_mesh first");
   particles_bit = group->bitmask[group->find(CrushableMesh::kParticlesGroup)];
-  const int nodes_bit = group->bitmask[group->find(CrushableMesh::kNodesGroup)];
   const int carriers_bit = group->bitmask[group->find(CrushableMesh::kElementsGroup)] | particles_bit;
-  int mine_types = 0;
-  double rmine = 0.0;
-  for (int i = 0; i < atom->nlocal; ++i) {
-    if (atom->mask[i] & nodes_bit) mine_types = std::max(mine_types, atom->type[i]);
-    if (atom->mask[i] & carriers_bit) rmine = std::max(rmine, atom->radius[i]);
-  }
-  MPI_Allreduce(&mine_types, &nbodies, 1, MPI_INT, MPI_MAX, world);
-  if (nbodies < 1) error->all(FLERR, "pair_style crushable/sph: the mesh has no nodes");
-  double rmax = 0.0;
-  MPI_Allreduce(&rmine, &rmax, 1, MPI_DOUBLE, MPI_MAX, world);
-  hmax = eta * kVolumeOfRadius * rmax;
+  double vmine = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->mask[i] & carriers_bit) vmine = std::max(vmine, elements->reference_volume(i));
+  nbodies = std::max(1, elements->body_count());
+  double vmax = 0.0;
+  MPI_Allreduce(&vmine, &vmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  hmax = eta * std::cbrt(vmax);
   neighbor->add_request(this, NeighConst::REQ_FULL);
-  elements->reneighbour_after_conversions();    // new particles enter the list
 }
 
 // particles of body b have atom type 2 nbodies + b + 1 (crushable/read_mesh)
@@ -174,10 +172,10 @@ void PairCrushableSph::fill(int i)
   d[3] = s(0, 1);
   d[4] = s(0, 2);
   d[5] = s(1, 2);
-  d[6] = elements->particle_density(i);
+  d[6] = elements->reference_volume(i);
   d[7] = atom->rmass[i];
   d[8] = elements->particle_sound_speed(i);
-  d[9] = eta * kVolumeOfRadius * atom->radius[i];
+  d[9] = eta * std::cbrt(elements->reference_volume(i));
 }
 
 void PairCrushableSph::compute(int eflag, int vflag)
@@ -208,7 +206,7 @@ void PairCrushableSph::compute(int eflag, int vflag)
       const double r = xij.norm(), h = 0.5 * (data[kData * i + 9] + dj[9]);
       if (!(r > 0.0) || r >= 2.0 * h) continue;
       const Vec3 grad = crushable::cubic_spline_derivative(r, h) / r * xij;
-      const double Vj = dj[7] / dj[6];
+      const double Vj = dj[6];
       const Vec3 vji(v[j][0] - v[i][0], v[j][1] - v[i][1], v[j][2] - v[i][2]);
       A += Vj * vji * grad.transpose();
       K -= Vj * xij * grad.transpose();
@@ -228,7 +226,6 @@ void PairCrushableSph::compute(int eflag, int vflag)
     const double *di = &data[kData * i];
     Mat3 si;
     si << di[0], di[3], di[4], di[3], di[1], di[5], di[4], di[5], di[2];
-    const Mat3 ai = si / (di[6] * di[6]);
     Vec3 fi = Vec3::Zero();
     double vmax = 0.0;
     const int *jlist = list->firstneigh[i];
@@ -244,14 +241,15 @@ void PairCrushableSph::compute(int eflag, int vflag)
       sj << dj[0], dj[3], dj[4], dj[3], dj[1], dj[5], dj[4], dj[5], dj[2];
       const Vec3 vij(v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]);
       const double approach = vij.dot(xij);
-      double pi_ij = 0.0;
+      double q = 0.0;
       if (approach < 0.0) {
         const double mu = h * approach / (r * r + 0.01 * h * h);
-        pi_ij = (-alpha * 0.5 * (di[8] + dj[8]) * mu + beta * mu * mu) / (0.5 * (di[6] + dj[6]));
+        const double rho = 0.5 * (di[7] / di[6] + dj[7] / dj[6]);
+        q = rho * (-alpha * 0.5 * (di[8] + dj[8]) * mu + beta * mu * mu);
       }
-      const double mm = di[7] * dj[7];
-      fi += mm * ((ai + sj / (dj[6] * dj[6])) * grad - pi_ij * grad);
-      dissipated += 0.5 * dt * mm * pi_ij * vij.dot(grad);
+      const double vv = di[6] * dj[6];
+      fi += vv * ((si + sj) * grad - q * grad);
+      dissipated += 0.5 * dt * vv * q * vij.dot(grad);
       vmax = std::max(vmax, vij.norm());
     }
     for (int d = 0; d < 3; ++d) f[i][d] += fi[d];

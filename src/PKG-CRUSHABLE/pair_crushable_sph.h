@@ -43,7 +43,7 @@ class PairCrushableSph : public Pair {
   int nbodies;                 // bodies of crushable/read_mesh (= the node types)
   double hmax;                 // largest smoothing length (m)
   int particles_bit;
-  // per local+ghost particle, this step: stress (xx yy zz xy xz yz), density, mass, sound speed, h
+  // per local+ghost particle, this step: stress (xx yy zz xy xz yz), V_0, mass, sound speed, h
   std::vector<double> data;
   static constexpr int kData = 10;
   int comm_size;               // values the next forward communication carries
