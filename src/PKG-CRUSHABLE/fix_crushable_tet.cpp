@@ -254,6 +254,10 @@ void FixCrushableTet::assign_materials()
     int gmin, gmax;
     MPI_Allreduce(&tmin, &gmin, 1, MPI_INT, MPI_MIN, world);
     MPI_Allreduce(&tmax, &gmax, 1, MPI_INT, MPI_MAX, world);
+    if (gmax == 0 && b.body >= 0) {    // every element of the body eroded in an earlier run
+      nbody = std::max(nbody, b.body + 1);
+      continue;
+    }
     if (gmax == 0) error->all(FLERR, "fix crushable/tet: group {} holds no mesh nodes", b.group);
     if (gmin != gmax)
       error->all(FLERR, "fix crushable/tet: group {} spans several bodies; give one material per "
