@@ -20,7 +20,8 @@ add_test(NAME gmsh_sphere_on_plate
          COMMAND ${GMSH_PROGRAM} -3 -setnumber gap 0.00005 ${TEST_DATA}/sphere_on_plate.geo
                  -o ${TEST_BINARY_DATA}/sphere_on_plate.msh -v 2)
 add_test(NAME gmsh_projectile_plate
-         COMMAND ${GMSH_PROGRAM} -3 ${TEST_DATA}/projectile_plate.geo -o ${TEST_BINARY_DATA}/projectile_plate.msh -v 2)
+         COMMAND ${GMSH_PROGRAM} -3 ${PROJECT_SOURCE_DIR}/examples/thin_plate/thin_plate.geo
+                 -o ${TEST_BINARY_DATA}/projectile_plate.msh -v 2)
 add_test(NAME gmsh_cube COMMAND ${GMSH_PROGRAM} -3 ${TEST_DATA}/cube.geo -o ${TEST_BINARY_DATA}/cube.msh -v 2)
 set_tests_properties(gmsh_meshes gmsh_bar gmsh_sphere_on_plate gmsh_projectile_plate gmsh_cube PROPERTIES
                      FIXTURES_SETUP gmsh_meshes)
@@ -113,6 +114,8 @@ crushable_example(perforation_mesh perforation/perforation.geo perforation/in.pe
   "Loaded 1 plugins from.*crushable/read_mesh: [0-9]+ nodes.*target thickness 0.0254 m.*exit face at x = 0.0254 m")
 # spall: the spall plane within 15 mm of 1D wave theory and the energy balance below 1e-3 (in.spall)
 crushable_example(spall spall/bar.geo spall/in.spall spall_bar.msh "spall: failed elements [1-9][0-9]*")
+crushable_example(thin_plate thin_plate/thin_plate.geo thin_plate/in.thin_plate thin_plate.msh
+                  "thin plate: sphere at [0-9]")
 
 # ---- the material figures (doc/materials.md): the script runs, and compaction dissipates (27) ----
 add_test(NAME material_figures

@@ -1,5 +1,5 @@
 // A tungsten-alloy sphere (radius 2.5 mm) just in front of a thin SAC-7 concrete plate
-// (4 x 24 x 24 mm), for the high-speed perforation test of contact, erosion and particles.
+// (4 x 24 x 24 mm): contact, erosion and particles (examples/thin_plate, tests/lammps).
 SetFactory("OpenCASCADE");
 DefineConstant[ h_fine = 0.0008, h_coarse = 0.003, h_ball = 0.0008, gap = 0.0002, r = 0.0025, t = 0.004, w = 0.024 ];
 
