@@ -41,9 +41,9 @@ using crushable::Vec3d;
 
 namespace {
 constexpr int kOutputColumns = 15;
-// global vector: the energies 1-6, the stable step 7, then 8 EROSION, 9 the contact's stable step,
-// 10 the number of particles
-constexpr int kVectorSize = 10;
+// global vector: the energies 1-6, the stable step 7, then 8 EROSION, 9 the pair styles' stable
+// step, 10 the number of particles, 11 the contact's largest overlap
+constexpr int kVectorSize = 11;
 
 // Positions and velocities of the nodes j of an element.
 void gather(double **x, double **v, const int *j, std::array<Vec3d, 4> &X, std::array<Vec3d, 4> &V)
@@ -70,7 +70,7 @@ FixCrushableTet::FixCrushableTet(LAMMPS *lmp, int narg, char **arg) :
     faces_index(-1), dt_conduction(std::numeric_limits<double>::infinity()), erosion_strain(0.5),
     erosion_altitude(0.1), orphans_pending(false), nparticles(0),
     dt_contact(std::numeric_limits<double>::infinity()),
-    dt_particles(std::numeric_limits<double>::infinity()), nodes_bit(0), elements_bit(0),
+    dt_particles(std::numeric_limits<double>::infinity()), contact_overlap(0.0), nodes_bit(0), elements_bit(0),
     particles_bit(0), surface_bit(0)
 {
   if (narg < 6) utils::missing_cmd_args(FLERR, "fix crushable/tet", error);
@@ -168,7 +168,7 @@ FixCrushableTet::FixCrushableTet(LAMMPS *lmp, int narg, char **arg) :
   extvector = -1;
   extlist = new int[size_vector];
   for (int k = 0; k < size_vector; ++k) extlist[k] = 1;
-  extlist[6] = extlist[8] = 0;    // time steps are intensive
+  extlist[6] = extlist[8] = extlist[10] = 0;    // time steps and the overlap are intensive
   comm_reverse = 2;
   comm_forward = 7;    // the most: node velocity, force and mass before a conversion
   restart_peratom = 1;
@@ -661,6 +661,10 @@ double FixCrushableTet::compute_vector(int n)
   else if (n == 6) mine = dt_stable;
   else if (n == 7) mine = energy[EROSION];
   else mine = std::min(dt_contact, dt_particles);
+  if (n == 10) {
+    MPI_Allreduce(&contact_overlap, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+    return all;
+  }
   MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, (n == 6 || n == 8) ? MPI_MIN : MPI_SUM, world);
   return all;
 }

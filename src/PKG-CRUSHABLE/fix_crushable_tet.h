@@ -76,6 +76,8 @@ class FixCrushableTet : public Fix {
   double &contact_radius(int i) { return state[i][kContactRadius]; }
   static constexpr double kNewParticle = -1.0e300;
   void report_contact_time_step(double dt) { dt_contact = dt; }
+  // largest pinball overlap of the step, delta / min(r_i, r_j)
+  void report_contact_overlap(double ratio) { contact_overlap = ratio; }
   // contact energy that a conversion releases (counted with the conversions' kinetic energy)
   void add_conversion_energy(double e) { energy[EROSION] += e; }
 
@@ -141,6 +143,7 @@ class FixCrushableTet : public Fix {
   bigint nparticles;              // particles made by this fix so far (global)
   double dt_contact;              // stable step of the contact pair on this rank (infinite: none)
   double dt_particles;            // stable step of the particles' SPH on this rank (infinite: none)
+  double contact_overlap;         // largest overlap of the contact on this rank, last step
   void write_output(int i, const crushable::PointScalars &s, const Eigen::Matrix3d &sigma, double volume);
   int nodes_bit, elements_bit, particles_bit, surface_bit;
   bool erodes(int i, const crushable::TetGeometry &g, double vol0) const;

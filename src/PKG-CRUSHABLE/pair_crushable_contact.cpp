@@ -269,11 +269,13 @@ void PairCrushableContact::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   missing_node = 0;
   gather_radii();
-  set_particle_radii();
-  gather_radii();
+  if (update->setupflag == 0) {    // the radii change over steps, not at the set-up of a run
+    set_particle_radii();
+    gather_radii();
+  }
 
   double **x = atom->x;
-  double dt_min = std::numeric_limits<double>::infinity();
+  double dt_min = std::numeric_limits<double>::infinity(), overlap = 0.0;
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
     if (!(atom->mask[i] & (elements_bit | particles_bit))) continue;
@@ -289,6 +291,7 @@ void PairCrushableContact::compute(int eflag, int vflag)
       if (rij <= 0.0 || rsq >= rij * rij) continue;
       const double d = std::sqrt(rsq);
       const double delta = rij - d;
+      overlap = std::max(overlap, delta / std::min(atom->radius[i], atom->radius[j]));
       const double rstar = atom->radius[i] * atom->radius[j] / (atom->radius[i] + atom->radius[j]);
       const double k0 = estar[itype][atom->type[j]] * std::sqrt(rstar);
       const double fmag = 4.0 / 3.0 * k0 * delta * std::sqrt(delta);
@@ -304,6 +307,7 @@ void PairCrushableContact::compute(int eflag, int vflag)
     if (fi[0] != 0.0 || fi[1] != 0.0 || fi[2] != 0.0) add_force(i, fi);
   }
   elements->report_contact_time_step(dt_min);
+  elements->report_contact_overlap(overlap);
   int missing = missing_node, any = 0;
   MPI_Allreduce(&missing, &any, 1, MPI_INT, MPI_MAX, world);
   if (any > 0)

@@ -191,8 +191,10 @@ void PairCrushableSph::compute(int eflag, int vflag)
   comm->forward_comm(this);
 
   double **x = atom->x, **v = atom->v, **f = atom->f;
-  // 1. velocity gradient and material update of the local particles
-  for (int ii = 0; ii < list->inum; ++ii) {
+  // 1. velocity gradient and material update of the local particles; at the set-up of a run
+  // (update->setupflag) only the forces of the stored stresses, as fix crushable/tet does
+  const bool advance = update->setupflag == 0;
+  for (int ii = 0; ii < list->inum && advance; ++ii) {
     const int i = list->ilist[ii];
     if (!(atom->mask[i] & particles_bit)) continue;
     Mat3 A = Mat3::Zero(), K = Mat3::Zero();
@@ -215,7 +217,7 @@ void PairCrushableSph::compute(int eflag, int vflag)
     elements->update_particle(i, crushable::corrected_velocity_gradient(A, K, count));
     fill(i);
   }
-  comm->forward_comm(this);
+  if (advance) comm->forward_comm(this);
 
   // 2. forces, artificial viscosity, stable step
   double dissipated = 0.0, dt_min = std::numeric_limits<double>::infinity();
@@ -256,7 +258,7 @@ void PairCrushableSph::compute(int eflag, int vflag)
     // CFL: 0.6 h / (c + |v_ij|); with fix crushable/tet's dt/safety 0.5, Monaghan's 0.3
     dt_min = std::min(dt_min, 0.6 * di[9] / (di[8] + vmax));
   }
-  elements->add_particle_dissipation(dissipated);
+  if (advance) elements->add_particle_dissipation(dissipated);
   elements->report_particle_time_step(dt_min);
 }
 

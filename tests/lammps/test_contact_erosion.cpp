@@ -155,7 +155,7 @@ TEST_F(ContactErosion, ElasticSphereOnPlateFollowsHertz)
   command("run 0 post no");
   const double pz0 = equal_variable("v_pz");
   const double m = equal_variable("mass(ball)"), M = equal_variable("mass(plate)");
-  double t_start = -1.0, t_end = -1.0, dt_contact_min = 1e300, dt_elements = 1e300;
+  double t_start = -1.0, t_end = -1.0, dt_contact_min = 1e300, dt_elements = 1e300, overlap = 0.0;
   for (int chunk = 0; chunk < 400 && t_end < 0.0; ++chunk) {
     command("run 10 post no");
     const double e_contact = equal_variable("c_e[11]");
@@ -163,6 +163,7 @@ TEST_F(ContactErosion, ElasticSphereOnPlateFollowsHertz)
       if (t_start < 0.0) t_start = equal_variable("time");
       dt_contact_min = std::min(dt_contact_min, equal_variable("v_dt_contact"));
       dt_elements = std::min(dt_elements, equal_variable("v_dt_elements"));
+      overlap = std::max(overlap, equal_variable("f_tet[11]"));
     } else if (t_start >= 0.0) {
       t_end = equal_variable("time");
     }
@@ -172,8 +173,9 @@ TEST_F(ContactErosion, ElasticSphereOnPlateFollowsHertz)
   const double mstar = m * M / (m + M), R = 0.005, v = 5.0;
   const double t_hertz = 2.868 * std::pow(mstar * mstar / (R * estar * estar * v), 0.2);
   const double t_contact = t_end - t_start;
-  std::printf("[ hertz    ] contact %.2f us, Hertz %.2f us; rebound %.3f m/s; dt elements %.3e s, contact %.3e s\n",
-              1e6 * t_contact, 1e6 * t_hertz, equal_variable("vcm(ball,z)"), dt_elements, dt_contact_min);
+  std::printf("[ hertz    ] contact %.2f us, Hertz %.2f us; rebound %.3f m/s; dt elements %.3e s, contact %.3e s; "
+              "largest overlap %.3f r\n", 1e6 * t_contact, 1e6 * t_hertz, equal_variable("vcm(ball,z)"), dt_elements,
+              dt_contact_min, overlap);
   // contact time within 15%: the contact radius (0.46 mm) spans about one fine element (0.6 mm)
   EXPECT_NEAR(t_contact, t_hertz, 0.15 * t_hertz);
   // momentum conserved; the sphere rebounds, slower (energy left in the plate's vibrations)
@@ -207,7 +209,11 @@ TEST_F(ContactErosion, ProjectileThroughThinConcretePlate)
   for (const auto &l : kTotals) command(l);
   command("run 0 post no");
   const double m0 = equal_variable("v_mtot"), px0 = equal_variable("v_px");
-  command("run 600 post no");
+  double overlap = 0.0;    // the contact's largest overlap, sampled every 20 steps
+  for (int chunk = 0; chunk < 30; ++chunk) {
+    command("run 20 post no");
+    overlap = std::max(overlap, equal_variable("f_tet[11]"));
+  }
   const double vx = equal_variable("vcm(ball,x)");
   EXPECT_TRUE(std::isfinite(vx));
   EXPECT_LT(vx, 1000.0);
@@ -216,8 +222,8 @@ TEST_F(ContactErosion, ProjectileThroughThinConcretePlate)
   EXPECT_NEAR(equal_variable("v_mtot"), m0, 1e-13 * m0);
   EXPECT_NEAR(equal_variable("v_px"), px0, 1e-12 * px0);
   const double balance = equal_variable("c_e[4]");
-  std::printf("[ perforate] %g particles, ball at %.1f m/s, balance error %.2e, removed by conversions %.3f J\n",
-              equal_variable("f_tet[10]"), vx, balance, equal_variable("c_e[10]"));
+  std::printf("[ perforate] %g particles, ball at %.1f m/s, balance error %.2e, removed by conversions %.3f J, "
+              "largest overlap %.3f r\n", equal_variable("f_tet[10]"), vx, balance, equal_variable("c_e[10]"), overlap);
   EXPECT_LT(std::fabs(balance), 5e-3);
 }
 
