@@ -131,6 +131,43 @@ TEST_F(ContactErosion, SameParticlesOnOneAndAllRanks)
   EXPECT_NEAR(all[2], serial[2], 1e-9);
 }
 
+TEST_F(ContactErosion, RestartWithParticlesEndsWhereTheStraightRunEnds)
+{
+  // particles (type, group, mass, state) and deleted nodes survive a restart file
+  delete lmp;
+  lmp = nullptr;
+  const std::string restart = "erosion_np" + std::to_string(nprocs()) + ".restart";
+  auto make = []() {
+    LAMMPS_NS::LAMMPS::argv args = {"crushable_test", "-log", "none", "-echo", "none", "-screen", "none", "-nocite"};
+    auto *l = new LAMMPS_NS::LAMMPS(args, MPI_COMM_WORLD);
+    l->input->one("plugin load " CRUSHABLE_PLUGIN_FILE);
+    return l;
+  };
+  auto probe = [](LAMMPS_NS::LAMMPS *l) {
+    l->input->one("variable probe equal f_tet[10]+xcm(crushable_particles,z)+vcm(crushable_particles,z)+f_tet[1]");
+    return l->input->variable->compute_equal("v_probe");
+  };
+  auto *a = make();
+  for (const auto &line : corner_run()) a->input->one(line);
+  a->input->one("run 200 post no");
+  a->input->one("write_restart " + restart);
+  a->input->one("run 200 post no");
+  const double straight = probe(a);
+  a->input->one("variable n equal f_tet[10]");
+  const double particles = a->input->variable->compute_equal("v_n");
+  delete a;
+  auto *b = make();
+  for (const std::string &line :
+       std::vector<std::string>{"read_restart " + restart, "comm_modify vel yes cutoff 0.012",
+                                "fix tet crushable_elements crushable/tet material block " + kSteel,
+                                "fix nve crushable_nodes nve", "fix pnve crushable_particles nve", "run 200 post no"})
+    b->input->one(line);
+  const double restarted = probe(b);
+  delete b;
+  EXPECT_GT(particles, 0.0);
+  EXPECT_NEAR(restarted, straight, 1e-9 * std::fabs(straight));
+}
+
 TEST_F(ContactErosion, ElasticSphereOnPlateFollowsHertz)
 {
   // steel sphere R = 5 mm at 5 m/s on a 8 mm steel plate, elastic (far below yield). Hertz:
