@@ -7,6 +7,7 @@ add_library(crushable_core STATIC
   core/deformation_history.cpp
   core/element_material.cpp
   core/erosion.cpp
+  core/fragments.cpp
   core/gmsh_reader.cpp
   core/johnson_cook.cpp
   core/material_point.cpp

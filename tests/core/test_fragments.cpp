@@ -1,0 +1,91 @@
+// Fragment statistics (core/fragments.h): the paper's own identities (53)-(57) and the bookkeeping of
+// the energetic theory.
+#include "core/fragments.h"
+
+#include "gtest/gtest.h"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+using crushable::CloudParticle;
+using crushable::StatisticalCloud;
+
+namespace {
+const double kInf = std::numeric_limits<double>::infinity();
+// the perforation cloud of Table 3: M = 14 g; N from the nominal fragment b = 9.5 mm / sqrt(3)
+StatisticalCloud table3_cloud()
+{
+  const double b = 9.5e-3 / std::sqrt(3.0), M = 0.014;
+  return {M, M / (2440.0 * b * b * b), 180.0};
+}
+}    // namespace
+
+TEST(Fragments, StatisticalFractionsSumToOne)
+{
+  const StatisticalCloud c = table3_cloud();
+  EXPECT_NEAR(crushable::statistical_mass_fraction(c, 0.0, kInf), 1.0, 1e-14);
+  EXPECT_NEAR(crushable::statistical_number_fraction(c, 0.0, kInf), 1.0, 1e-14);
+  EXPECT_NEAR(crushable::statistical_speed_mass_fraction(c, 0.0, kInf), 1.0, 1e-12);
+  // the decades of Fig. 11(a) add up to what lies between their ends
+  double sum = 0.0;
+  for (double m = 1e-7; m < 1e-1; m *= 10.0) sum += crushable::statistical_mass_fraction(c, m, 10.0 * m);
+  EXPECT_NEAR(sum, crushable::statistical_mass_fraction(c, 1e-7, 1.0), 1e-14);
+}
+
+TEST(Fragments, JointDensityGivesTheMomentsOfEqs53To56)
+{
+  // numerical double integrals of eq. (52): (53) N^-1 int p = 1 (N5: the integral is N), (54)
+  // int m p = M, (55) mean speed N^-1 int v p = sqrt(4E/3M) = 2 v_bar, (56) int m v p = sqrt(EM/3) = M v_bar
+  const StatisticalCloud c = table3_cloud();
+  // midpoint rule in u = sqrt(m) (the speed moment has an integrable m^-1/2 at m = 0); for each
+  // mass the speeds span 10 times their spread sqrt(4E / (3 N m))
+  const double umax = std::sqrt(40.0 * c.M / c.N);
+  const int nu = 4000, nv = 400;
+  const double du = umax / nu;
+  double p0 = 0.0, pm = 0.0, pv = 0.0, pmv = 0.0;
+  for (int a = 0; a < nu; ++a) {
+    const double u = (a + 0.5) * du, m = u * u, dm = 2.0 * u * du;
+    const double dv = 10.0 * std::sqrt(4.0 * c.energy() / (3.0 * c.N * m)) / nv;
+    for (int k = 0; k < nv; ++k) {
+      const double v = (k + 0.5) * dv, w = crushable::joint_density(c, m, v) * dm * dv;
+      p0 += w;
+      pm += m * w;
+      pv += v * w;
+      pmv += m * v * w;
+    }
+  }
+  EXPECT_NEAR(p0 / c.N, 1.0, 2e-3);
+  EXPECT_NEAR(pm / c.M, 1.0, 2e-3);
+  EXPECT_NEAR(pv / c.N, 2.0 * c.v_bar, 2e-3 * c.v_bar);
+  EXPECT_NEAR(pmv, c.M * c.v_bar, 2e-3 * c.M * c.v_bar);
+  EXPECT_NEAR(std::sqrt(c.energy() * c.M / 3.0), c.M * c.v_bar, 1e-12 * c.M * c.v_bar);
+}
+
+TEST(Fragments, EnergeticBinsConserveTheCloudsMass)
+{
+  // fragments rho b^3 (N4), a particle that never fragmented is one fragment of its own mass
+  const std::vector<CloudParticle> cloud = {
+      {1e-4, 50.0, 2e-3, 2440.0},     // fragments of 2440 x 8e-9 = 1.95e-5 kg, 5.1 of them
+      {2e-4, 150.0, 5e-4, 2440.0},    // 3.05e-7 kg each
+      {3e-4, 250.0, 0.0, 2440.0},     // never fragmented: one fragment of 3e-4 kg
+      {4e-4, 1250.0, 1e-1, 2440.0}};  // b larger than the particle: its own mass
+  EXPECT_NEAR(crushable::fragment_mass(cloud[0]), 2440.0 * 8e-9, 1e-18);
+  EXPECT_NEAR(crushable::fragment_count(cloud[0]), 1e-4 / (2440.0 * 8e-9), 1e-9);
+  EXPECT_EQ(crushable::fragment_mass(cloud[2]), 3e-4);
+  EXPECT_EQ(crushable::fragment_count(cloud[3]), 1.0);
+  const std::vector<double> decades = {1e-8, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3};
+  const auto fm = crushable::energetic_mass_fractions(cloud, decades);
+  EXPECT_NEAR(fm[1], 0.2, 1e-15);    // 3.05e-7 kg fragments
+  EXPECT_NEAR(fm[3], 0.1, 1e-15);    // 1.95e-5 kg
+  EXPECT_NEAR(fm[4], 0.7, 1e-15);    // 3e-4 and 4e-4 kg
+  double sum = 0.0;
+  for (double f : fm) sum += f;
+  EXPECT_NEAR(sum, 1.0, 1e-15);
+  const std::vector<double> speeds = {0.0, 100.0, 200.0, 300.0, 1000.0};
+  const auto fv = crushable::energetic_speed_fractions(cloud, speeds);
+  EXPECT_NEAR(fv[0], 0.1, 1e-15);
+  EXPECT_NEAR(fv[1], 0.2, 1e-15);
+  EXPECT_NEAR(fv[2], 0.3, 1e-15);
+  EXPECT_NEAR(fv[3], 0.0, 1e-15);    // 1250 m/s lies beyond the last edge
+}
