@@ -23,7 +23,9 @@ add_test(NAME gmsh_projectile_plate
          COMMAND ${GMSH_PROGRAM} -3 ${PROJECT_SOURCE_DIR}/examples/thin_plate/thin_plate.geo
                  -o ${TEST_BINARY_DATA}/projectile_plate.msh -v 2)
 add_test(NAME gmsh_cube COMMAND ${GMSH_PROGRAM} -3 ${TEST_DATA}/cube.geo -o ${TEST_BINARY_DATA}/cube.msh -v 2)
-set_tests_properties(gmsh_meshes gmsh_bar gmsh_sphere_on_plate gmsh_projectile_plate gmsh_cube PROPERTIES
+add_test(NAME gmsh_cube_coarse COMMAND ${GMSH_PROGRAM} -3 -setnumber h 0.003 ${TEST_DATA}/cube.geo
+                                       -o ${TEST_BINARY_DATA}/cube_coarse.msh -v 2)
+set_tests_properties(gmsh_meshes gmsh_bar gmsh_sphere_on_plate gmsh_projectile_plate gmsh_cube gmsh_cube_coarse PROPERTIES
                      FIXTURES_SETUP gmsh_meshes)
 
 function(crushable_test_defs target)
@@ -60,6 +62,7 @@ add_executable(test_lammps
   lammps/test_fix_tet.cpp
   lammps/test_fix_tet_plasticity.cpp
   lammps/test_contact_erosion.cpp
+  lammps/test_fragments.cpp
   lammps/test_read_mesh.cpp
   ${PROJECT_SOURCE_DIR}/src/PKG-CRUSHABLE/crushable_mesh_arrays.cpp    # to inspect the mesh arrays
 )

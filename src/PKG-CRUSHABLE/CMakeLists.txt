@@ -38,6 +38,8 @@ set_target_properties(crushable-material-point PROPERTIES RUNTIME_OUTPUT_DIRECTO
 add_library(crushableplugin MODULE
   crushable_plugin.cpp
   compute_crushable_energy.cpp
+  compute_crushable_fragments.cpp
+  compute_crushable_fragments_atom.cpp
   crushable_mesh_arrays.cpp
   crushable_read_mesh.cpp
   fix_crushable_tet.cpp

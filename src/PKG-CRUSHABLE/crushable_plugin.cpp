@@ -8,6 +8,8 @@
 
 #include "crushable_read_mesh.h"
 #include "compute_crushable_energy.h"
+#include "compute_crushable_fragments.h"
+#include "compute_crushable_fragments_atom.h"
 #include "fix_crushable_tet.h"
 #include "fix_crushable_vtk.h"
 #include "pair_crushable_contact.h"
@@ -47,6 +49,16 @@ Compute *energy_creator(LAMMPS *lmp, int argc, char **argv)
   return new ComputeCrushableEnergy(lmp, argc, argv);
 }
 
+Compute *fragments_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new ComputeCrushableFragments(lmp, argc, argv);
+}
+
+Compute *fragments_atom_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new ComputeCrushableFragmentsAtom(lmp, argc, argv);
+}
+
 void register_style(void *lmp, void *handle, lammpsplugin_regfunc reg, const char *style,
                     const char *name, const char *info, lammpsplugin_factory1 *creator)
 {
@@ -83,6 +95,16 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   compute.info = "crushable: energy balance of the crushable bodies";
   compute.creator.v2 = (lammpsplugin_factory2 *) &energy_creator;
   (*reg)(&compute, lmp);
+  lammpsplugin_t fragments = compute;
+  fragments.name = "crushable/fragments";
+  fragments.info = "crushable: fragment cloud totals and distributions (energetic, statistical)";
+  fragments.creator.v2 = (lammpsplugin_factory2 *) &fragments_creator;
+  (*reg)(&fragments, lmp);
+  lammpsplugin_t fragments_atom = compute;
+  fragments_atom.name = "crushable/fragments/atom";
+  fragments_atom.info = "crushable: fragments of each particle (energetic theory, eq. 32)";
+  fragments_atom.creator.v2 = (lammpsplugin_factory2 *) &fragments_atom_creator;
+  (*reg)(&fragments_atom, lmp);
   lammpsplugin_t vtk = fix;
   vtk.name = "crushable/vtk";
   vtk.info = "crushable: ParaView output of the tetrahedral mesh";

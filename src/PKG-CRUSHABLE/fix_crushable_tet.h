@@ -81,6 +81,10 @@ class FixCrushableTet : public Fix {
   // contact energy that a conversion releases (counted with the conversions' kinetic energy)
   void add_conversion_energy(double e) { energy[EROSION] += e; }
 
+  // ---- for the fragment computes: the scalars of element or particle i ----
+  crushable::PointScalars carrier_scalars(int i) const;
+  double reference_density(int i) const;
+
   // ---- for pair crushable/sph: the material of particle i (fix_crushable_tet_particles.cpp) ----
   Eigen::Matrix3d particle_stress(int i) const;
   double particle_density(int i) const;

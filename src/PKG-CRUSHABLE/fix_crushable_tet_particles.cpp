@@ -13,6 +13,16 @@
 using namespace LAMMPS_NS;
 using crushable::Mat3;
 
+crushable::PointScalars FixCrushableTet::carrier_scalars(int i) const
+{
+  return bodies[static_cast<int>(state[i][kMaterial]) - 1].material->scalars(&state[i][kHeader]);
+}
+
+double FixCrushableTet::reference_density(int i) const
+{
+  return bodies[static_cast<int>(state[i][kMaterial]) - 1].material->reference_density();
+}
+
 Mat3 FixCrushableTet::particle_stress(int i) const
 {
   return bodies[static_cast<int>(state[i][kMaterial]) - 1].material->stress(&state[i][kHeader]);

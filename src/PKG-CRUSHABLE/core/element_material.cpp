@@ -96,6 +96,8 @@ class ConcreteMaterial : public ElementMaterial {
     o.plastic_strain = s.lambda;
     o.density = concrete_density(m_, s);
     o.fragment_size = s.b;
+    o.fragmentation_rate = s.eps_dot_frag;
+    o.fragmentation_start = s.t_F;
     o.failed = s.failed ? 1.0 : 0.0;
     return o;
   }

@@ -21,6 +21,8 @@ struct PointScalars {
   double plastic_strain = 0.0;    // cumulative effective plastic strain
   double density = 0.0;           // current mass density
   double fragment_size = 0.0;     // b of eq. (32); 0 while not fragmenting (concrete)
+  double fragmentation_rate = 0.0;     // eps_dot of eq. (32): mean sqrt(D:D) while D > D_T (1/s)
+  double fragmentation_start = -1.0;   // t_F, when D first exceeded D_T (s); < 0: not yet
   double failed = 0.0;            // 1 once failed
 };
 

@@ -1,0 +1,42 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   crushable: compute crushable/fragments, the debris cloud's totals and its mass or speed
+   distributions by the energetic and statistical theories (doc/compute_crushable_fragments.rst).
+------------------------------------------------------------------------- */
+#ifdef COMPUTE_CLASS
+// clang-format off
+ComputeStyle(crushable/fragments,ComputeCrushableFragments);
+// clang-format on
+#else
+
+#ifndef LMP_COMPUTE_CRUSHABLE_FRAGMENTS_H
+#define LMP_COMPUTE_CRUSHABLE_FRAGMENTS_H
+
+#include "compute.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class ComputeCrushableFragments : public Compute {
+ public:
+  ComputeCrushableFragments(class LAMMPS *, int, char **);
+  ~ComputeCrushableFragments() override;
+  void init() override;
+  void compute_vector() override;
+  void compute_array() override;
+
+ private:
+  std::string fix_id;
+  class FixCrushableTet *elements;
+  bool by_speed;                  // bins of fragment speed (else of fragment mass)
+  std::vector<double> edges;      // bin edges (kg or m/s)
+  double nominal_size;            // b of the statistical theory's N = M / (rho_0 b^3) (m)
+  double **table;                 // rows: bins; columns: lo, hi, energetic, statistical mass, number
+  void totals(double *out);       // the 6 values of the vector
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

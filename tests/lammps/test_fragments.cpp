@@ -1,0 +1,118 @@
+// compute crushable/fragments and crushable/fragments/atom on an exploding SAC-7 cube of particles:
+// the computes against the same sums done by LAMMPS's own reductions, the distributions' sums, and
+// the same numbers on 1 and 2 ranks.
+#include "lammps_fixture.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace {
+
+const std::string kCube = CRUSHABLE_TEST_BINARY_DATA "/cube_coarse.msh";
+const std::string kSAC7 = CRUSHABLE_POTENTIALS "/SAC7.crushable";
+
+// every element becomes a particle at once; the cube expands at 2e5 /s, fails in tension and
+// fragments (D > D_T) into pieces smaller than its particles (b ~ 1/strain rate, eq. 32)
+std::vector<std::string> exploding_cube()
+{
+  return {"units si", "atom_style sphere", "atom_modify map array", "boundary s s s", "newton on",
+          "comm_modify vel yes cutoff 0.006", "crushable/read_mesh " + kCube,
+          "fix tet crushable_elements crushable/tet material cube " + kSAC7 + " erosion 1e-12",
+          "pair_style crushable/sph tet", "pair_coeff * *", "fix nve crushable_nodes nve",
+          "fix pnve crushable_particles nve", "variable vx atom 2.0e5*(x-0.01)",
+          "variable vy atom 2.0e5*(y-0.01)", "variable vz atom 2.0e5*(z-0.01)",
+          "velocity crushable_nodes set v_vx v_vy v_vz", "timestep 1e-8",
+          "compute cloud all crushable/fragments tet bins 0 1e-9 1e-8 1e-7 1e-6 1e-5 1e-4 1e-3 1e3",
+          "compute speeds all crushable/fragments tet speed bins 0 500 1000 1500 2000 1e7",
+          "compute frag all crushable/fragments/atom tet", "thermo_style custom step c_cloud[1]",
+          "run 60 post no"};
+}
+
+}    // namespace
+
+class Fragments : public CrushableLammpsTest {};
+
+TEST_F(Fragments, CloudAgreesWithLammpsReductions)
+{
+  for (const auto &l : exploding_cube()) command(l);
+  const double M = equal_variable("c_cloud[2]");
+  ASSERT_GT(M, 0.0);
+  EXPECT_NEAR(M, equal_variable("mass(crushable_particles)"), 1e-12 * M);
+  // v_bar (62) and M_L (61) by LAMMPS's own per-atom reductions
+  command("variable speed atom sqrt(vx*vx+vy*vy+vz*vz)");
+  command("variable mv atom mass*v_speed");
+  command("variable mD atom mass*f_tet[2]");
+  command("compute sums crushable_particles reduce sum v_mv v_mD");
+  // per particle: N fragments of one fragment mass make up its mass
+  command("variable mismatch atom abs(c_frag[2]*c_frag[3]-mass)");
+  command("compute worst crushable_particles reduce max v_mismatch");
+  command("compute bmax crushable_particles reduce max c_frag[1]");
+  command("run 0 post no");
+  EXPECT_NEAR(equal_variable("c_cloud[3]"), equal_variable("c_sums[1]") / M, 1e-9 * equal_variable("c_cloud[3]"));
+  EXPECT_NEAR(equal_variable("c_cloud[1]"), equal_variable("c_sums[2]"), 1e-9 * M);
+  EXPECT_GT(equal_variable("c_cloud[1]"), 0.0) << "no damage";
+  EXPECT_GT(equal_variable("c_bmax"), 0.0) << "no particle fragmented";
+  EXPECT_GT(equal_variable("c_cloud[4]"), 2.0 * equal_variable("count(crushable_particles)")) << "fragments as large as particles";
+  EXPECT_LT(equal_variable("c_worst"), 1e-12 * M);
+  EXPECT_NEAR(equal_variable("c_cloud[5]"), 3.0 * M * std::pow(equal_variable("c_cloud[3]"), 2), 1e-9 * equal_variable("c_cloud[5]"));
+  // the bins cover everything: each distribution sums to 1
+  for (const std::string c : {"cloud", "speeds"}) {
+    const int rows = c == "cloud" ? 8 : 5;
+    double energetic = 0.0, stat_mass = 0.0, stat_number = 0.0;
+    for (int r = 1; r <= rows; ++r) {
+      energetic += equal_variable("c_" + c + "[" + std::to_string(r) + "][3]");
+      stat_mass += equal_variable("c_" + c + "[" + std::to_string(r) + "][4]");
+      stat_number += equal_variable("c_" + c + "[" + std::to_string(r) + "][5]");
+    }
+    EXPECT_NEAR(energetic, 1.0, 1e-12) << c;
+    EXPECT_NEAR(stat_mass, 1.0, 1e-9) << c;
+    // the number fraction by speed has a tail 1 - G(v) = 2 v_bar^2 / v^2 for large v (eq. 67):
+    // what lies beyond the last edge, 1e7 m/s
+    const double vbar = equal_variable("c_cloud[3]");
+    const double tail = c == "cloud" ? 1e-12 : 2.0 * vbar * vbar / 1e14;
+    EXPECT_NEAR(stat_number, 1.0 - (c == "cloud" ? 0.0 : tail), 0.01 * tail + 1e-12) << c;
+  }
+  std::printf("[ fragments] M = %.4g kg, v_bar = %.4g m/s, energetic fragments %.4g, statistical %.4g, "
+              "M_L = %.4g kg, largest b %.3g m\n", M, equal_variable("c_cloud[3]"), equal_variable("c_cloud[4]"),
+              equal_variable("c_cloud[6]"), equal_variable("c_cloud[1]"), equal_variable("c_bmax"));
+}
+
+TEST_F(Fragments, SameCloudOnOneAndAllRanks)
+{
+  delete lmp;
+  lmp = nullptr;
+  auto run = [](MPI_Comm comm) {
+    LAMMPS_NS::LAMMPS::argv args = {"crushable_test", "-log", "none", "-echo", "none", "-screen", "none", "-nocite"};
+    auto *l = new LAMMPS_NS::LAMMPS(args, comm);
+    l->input->one("plugin load " CRUSHABLE_PLUGIN_FILE);
+    for (const auto &line : exploding_cube()) l->input->one(line);
+    std::vector<double> r;
+    for (const std::string v : {"c_cloud[1]", "c_cloud[2]", "c_cloud[3]", "c_cloud[4]", "c_cloud[4][3]", "c_speeds[2][3]"}) {
+      l->input->one("variable q equal " + v);
+      r.push_back(l->input->variable->compute_equal("v_q"));
+    }
+    delete l;
+    return r;
+  };
+  int me = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  std::vector<double> serial(6, 0.0);
+  if (me == 0) serial = run(MPI_COMM_SELF);
+  MPI_Bcast(serial.data(), 6, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  const auto all = run(MPI_COMM_WORLD);
+  for (int k = 0; k < 6; ++k) EXPECT_NEAR(all[k], serial[k], 1e-9 * std::fabs(serial[k]) + 1e-15) << "value " << k;
+}
+
+TEST_F(Fragments, BadArgumentsAreNamed)
+{
+  command("units si");
+  command("atom_style sphere");
+  command("atom_modify map array");
+  command("crushable/read_mesh " + kCube);
+  expect_error("compute f all crushable/fragments tet bins 1 0.5", "bin edges must increase");
+  expect_error("compute f all crushable/fragments tet bins 1", "bins needs at least two edges");
+  expect_error("compute f all crushable/fragments tet nominal -1", "nominal fragment size must be > 0 m");
+  expect_error("compute f all crushable/fragments tet colour", "unknown or incomplete keyword 'colour'");
+  expect_error("compute f all crushable/fragments/atom", "needs exactly one argument");
+}
