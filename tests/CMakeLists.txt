@@ -88,6 +88,11 @@ add_test(NAME vtu_readable_by_vtk
          COMMAND ${CRUSHABLE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_vtu.py
                  ${CMAKE_CURRENT_BINARY_DIR}/vtk_np1_10.vtu 2.0e-6)
 set_tests_properties(vtu_readable_by_vtk PROPERTIES FIXTURES_REQUIRED lammps_outputs)
+# the fragment post-processing tool against the in-run computes, on the serial run's records
+add_test(NAME fragments_tool
+         COMMAND ${CRUSHABLE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_fragments_tool.py
+                 ${PROJECT_SOURCE_DIR}/scripts/crushable-fragments ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(fragments_tool PROPERTIES FIXTURES_REQUIRED lammps_outputs)
 set_tests_properties(lammps_serial PROPERTIES FIXTURES_SETUP lammps_outputs)
 set_tests_properties(lammps_serial lammps_mpi2 PROPERTIES
   FIXTURES_REQUIRED gmsh_meshes

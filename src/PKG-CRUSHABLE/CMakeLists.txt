@@ -42,6 +42,7 @@ add_library(crushableplugin MODULE
   compute_crushable_fragments_atom.cpp
   crushable_mesh_arrays.cpp
   crushable_read_mesh.cpp
+  fix_crushable_fragments_output.cpp
   fix_crushable_tet.cpp
   fix_crushable_tet_erosion.cpp
   fix_crushable_tet_particles.cpp

@@ -10,6 +10,7 @@
 #include "compute_crushable_energy.h"
 #include "compute_crushable_fragments.h"
 #include "compute_crushable_fragments_atom.h"
+#include "fix_crushable_fragments_output.h"
 #include "fix_crushable_tet.h"
 #include "fix_crushable_vtk.h"
 #include "pair_crushable_contact.h"
@@ -27,6 +28,11 @@ Command *read_mesh_creator(LAMMPS *lmp)
 Fix *tet_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixCrushableTet(lmp, argc, argv);
+}
+
+Fix *fragments_output_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixCrushableFragmentsOutput(lmp, argc, argv);
 }
 
 Fix *vtk_creator(LAMMPS *lmp, int argc, char **argv)
@@ -110,6 +116,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   vtk.info = "crushable: ParaView output of the tetrahedral mesh";
   vtk.creator.v2 = (lammpsplugin_factory2 *) &vtk_creator;
   (*reg)(&vtk, lmp);
+  lammpsplugin_t output = fix;
+  output.name = "crushable/fragments/output";
+  output.info = "crushable: fragment records (conversions, snapshots) to a CSV file";
+  output.creator.v2 = (lammpsplugin_factory2 *) &fragments_output_creator;
+  (*reg)(&output, lmp);
   register_style(lmp, handle, reg, "pair", "crushable/contact",
                  "crushable: frictionless pinball contact of bodies and particles",
                  (lammpsplugin_factory1 *) &contact_creator);

@@ -299,6 +299,7 @@ void FixCrushableTet::initialise_states()
     bodies[k].material->init_state(&state[i][kHeader], theta[i]);
     state[i][kErosionStrain] = 0.0;
     state[i][kContactRadius] = kNewParticle;
+    state[i][kConversionStep] = -1.0;
     int j[4];
     if (!find_nodes(i, j)) continue;
     std::array<Vec3d, 4> X, V;

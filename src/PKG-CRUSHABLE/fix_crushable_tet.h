@@ -84,6 +84,8 @@ class FixCrushableTet : public Fix {
   // ---- for the fragment computes: the scalars of element or particle i ----
   crushable::PointScalars carrier_scalars(int i) const;
   double reference_density(int i) const;
+  // Step at which particle i was made (-1: an element).
+  bigint conversion_step(int i) const { return static_cast<bigint>(state[i][kConversionStep]); }
 
   // ---- for pair crushable/sph: the material of particle i (fix_crushable_tet_particles.cpp) ----
   Eigen::Matrix3d particle_stress(int i) const;
@@ -100,7 +102,7 @@ class FixCrushableTet : public Fix {
   void report_particle_time_step(double dt) { dt_particles = dt; }
 
   // layout of a carrier's state: a header, then the material's own state
-  enum Header { kMaterial = 0, kErosionStrain, kAltitude0, kContactRadius, kHeader };
+  enum Header { kMaterial = 0, kErosionStrain, kAltitude0, kContactRadius, kConversionStep, kHeader };
 
  private:
   struct BodyMaterial {

@@ -86,6 +86,7 @@ void FixCrushableTet::convert_eroded()
     atom->type[i] += nbodies;
     atom->mask[i] = (atom->mask[i] & ~(elements_bit | surface_bit)) | particles_bit;
     state[i][kContactRadius] = kNewParticle;
+    state[i][kConversionStep] = static_cast<double>(update->ntimestep);
     for (int k = 0; k < 4; ++k) {
       const int tag_n = atom->iarray[faces_index][i][k];
       const int n = tag_n > 0 ? atom->map(tag_n) : -1;

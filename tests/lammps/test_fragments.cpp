@@ -4,6 +4,8 @@
 #include "lammps_fixture.h"
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -104,6 +106,38 @@ TEST_F(Fragments, SameCloudOnOneAndAllRanks)
   for (int k = 0; k < 6; ++k) EXPECT_NEAR(all[k], serial[k], 1e-9 * std::fabs(serial[k]) + 1e-15) << "value " << k;
 }
 
+TEST_F(Fragments, RecordsForThePostProcessingTool)
+{
+  // the records of fix crushable/fragments/output: one event per conversion, snapshots every 30
+  // steps; the computes' numbers go beside them for tests/tools/check_fragments_tool.py
+  const std::string base = "fragments_np" + std::to_string(nprocs());
+  auto lines = exploding_cube();
+  lines.insert(lines.end() - 1, "fix out all crushable/fragments/output tet 30 " + base + ".csv");
+  for (const auto &l : lines) command(l);
+  int me = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  std::vector<double> values;
+  for (const std::string v : {"c_cloud[2]", "c_cloud[3]", "c_cloud[4]", "c_cloud[5]", "c_cloud[6]"}) values.push_back(equal_variable(v));
+  for (int r = 1; r <= 8; ++r)
+    for (int c = 3; c <= 5; ++c) values.push_back(equal_variable("c_cloud[" + std::to_string(r) + "][" + std::to_string(c) + "]"));
+  for (int r = 1; r <= 5; ++r)
+    for (int c = 3; c <= 5; ++c) values.push_back(equal_variable("c_speeds[" + std::to_string(r) + "][" + std::to_string(c) + "]"));
+  const double particles = equal_variable("count(crushable_particles)");
+  if (me != 0) return;
+  std::ofstream out(base + "_compute.txt");
+  out.precision(17);
+  for (double v : values) out << v << "\n";
+  std::ifstream in(base + ".csv");
+  std::string line;
+  int events = 0, snapshot_lines = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("0,", 0) == 0) ++events;
+    if (line.rfind("1,60,", 0) == 0) ++snapshot_lines;
+  }
+  EXPECT_EQ(events, particles);    // each conversion once
+  EXPECT_EQ(snapshot_lines, particles);
+}
+
 TEST_F(Fragments, BadArgumentsAreNamed)
 {
   command("units si");
@@ -115,4 +149,6 @@ TEST_F(Fragments, BadArgumentsAreNamed)
   expect_error("compute f all crushable/fragments tet nominal -1", "nominal fragment size must be > 0 m");
   expect_error("compute f all crushable/fragments tet colour", "unknown or incomplete keyword 'colour'");
   expect_error("compute f all crushable/fragments/atom", "needs exactly one argument");
+  expect_error("fix f all crushable/fragments/output tet -1 x.csv", "N must be >= 0");
+  expect_error("fix f all crushable/fragments/output tet 10", "needs: fix-ID N file");
 }
