@@ -5,12 +5,18 @@
                             speeds 0, 100, ..., 1500 m/s (Fig. 11b)
      nominal b              nominal fragment dimension of the statistical theory (m), default the
                             aggregate size 9.5 mm / sqrt(3) (paper Sec. 4.1)
+     pieces yes|no          also count the intact pieces: connected groups of the group's
+                            unconverted elements, linked through shared faces of two elements that
+                            have not failed (paper Sec. 5.2, Fig. 13); default no
 
    The cloud is the particles of the group (fix crushable/tet fix-ID); the group's elements and
    particles also give the mass loss. Global vector (6): 1 mass loss M_L = integral of rho D dV
    (eq. 61) = sum of m D over the group's elements and particles (kg), 2 eroded mass M (kg), 3 v_bar
    of eq. (62), the mass-weighted mean particle speed (m/s), 4 fragments by the energetic theory,
-   5 E = 3 M v_bar^2 (eq. 57, J), 6 fragments N = M / (rho_0 b^3) of the statistical theory.
+   5 E = 3 M v_bar^2 (eq. 57, J), 6 fragments N = M / (rho_0 b^3) of the statistical theory,
+   7 intact pieces, 8 their mass (kg) (0 without pieces). With pieces, the energetic distribution
+   (column 3) is over the particles and the pieces, each piece one fragment at its centre-of-mass
+   speed; the statistical theory stays that of the eroded cloud.
    Global array, one row per bin: 1 lower edge, 2 upper edge, 3 energetic mass fraction (eq. 64 or
    66), 4 statistical mass fraction (eq. 65 corrected as in N5; by speed: of eq. 52 integrated over
    all masses), 5 statistical number fraction (by speed: eq. 67; by mass: of n(m) of eq. 42).
@@ -25,6 +31,7 @@
 #include "core/fragments.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "group.h"
 #include "memory.h"
@@ -33,7 +40,9 @@
 
 #include <cmath>
 #include <cstring>
+#include <array>
 #include <limits>
+#include <map>
 
 using namespace LAMMPS_NS;
 
@@ -43,7 +52,7 @@ enum Column { LO = 0, HI, ENERGETIC, STATISTICAL_MASS, STATISTICAL_NUMBER, NCOLU
 
 ComputeCrushableFragments::ComputeCrushableFragments(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), elements(nullptr), by_speed(false), nominal_size(9.5e-3 / std::sqrt(3.0)),
-    table(nullptr)
+    table(nullptr), pieces(false), comm_values(2)
 {
   if (narg < 4) error->all(FLERR, "compute crushable/fragments needs the ID of a fix crushable/tet");
   if (strcmp(update->unit_style, "si") != 0)
@@ -60,6 +69,9 @@ ComputeCrushableFragments::ComputeCrushableFragments(LAMMPS *lmp, int narg, char
       if (!(nominal_size > 0.0))
         error->all(FLERR, "compute crushable/fragments: nominal fragment size must be > 0 m, got {}", nominal_size);
       iarg += 2;
+    } else if (key == "pieces" && iarg + 1 < narg) {
+      pieces = utils::logical(FLERR, arg[iarg + 1], false, lmp) != 0;
+      iarg += 2;
     } else if (key == "bins") {
       ++iarg;
       while (iarg < narg && utils::is_double(arg[iarg])) edges.push_back(utils::numeric(FLERR, arg[iarg++], false, lmp));
@@ -70,7 +82,7 @@ ComputeCrushableFragments::ComputeCrushableFragments(LAMMPS *lmp, int narg, char
       if (edges.front() < 0.0) error->all(FLERR, "compute crushable/fragments: bin edges must be >= 0");
     } else {
       error->all(FLERR, "compute crushable/fragments: unknown or incomplete keyword '{}'; expected mass, "
-                        "speed, 'bins e0 e1 ...' or 'nominal b'", key);
+                        "speed, 'bins e0 e1 ...', 'nominal b' or 'pieces yes|no'", key);
     }
   }
   if (edges.empty()) {
@@ -80,7 +92,8 @@ ComputeCrushableFragments::ComputeCrushableFragments(LAMMPS *lmp, int narg, char
       for (int k = -8; k <= -1; ++k) edges.push_back(std::pow(10.0, k));
   }
   vector_flag = 1;
-  size_vector = 6;
+  size_vector = 8;
+  comm_forward = 2;
   extvector = 0;
   vector = new double[size_vector];
   array_flag = 1;
@@ -133,12 +146,26 @@ void ComputeCrushableFragments::totals(double *out)
     mine[4] += p.mass / p.density;
     cloud.push_back(p);
   }
-  double local_mass = mine[1];
+  double piece_count = 0.0, piece_mass = 0.0;
+  if (pieces) {
+    const auto found = find_pieces();    // the same list on every rank: rank 0 adds it to the cloud
+    piece_count = static_cast<double>(found.size());
+    for (const auto &q : found) {
+      piece_mass += q.mass;
+      if (comm->me != 0) continue;
+      crushable::CloudParticle p;
+      p.mass = q.mass;
+      p.speed = q.speed;
+      cloud.push_back(p);    // b = 0: one fragment of its own mass
+    }
+  }
+  double local_mass = 0.0;
+  for (const auto &p : cloud) local_mass += p.mass;
   const auto f = by_speed ? crushable::energetic_speed_fractions(cloud, edges)
                           : crushable::energetic_mass_fractions(cloud, edges);
   for (int k = 0; k < nbins; ++k) mine[5 + k] = f[k] * local_mass;    // masses in the bins
   MPI_Allreduce(mine.data(), all.data(), 5 + nbins, MPI_DOUBLE, MPI_SUM, world);
-  const double M = all[1];
+  const double M = all[1], binned_total = M + piece_mass;
   const double v_bar = M > 0.0 ? all[2] / M : 0.0;
   const double rho = all[4] > 0.0 ? M / all[4] : 0.0;    // mass-weighted solid density of the cloud
   const double N = rho > 0.0 ? M / (rho * nominal_size * nominal_size * nominal_size) : 0.0;
@@ -148,10 +175,12 @@ void ComputeCrushableFragments::totals(double *out)
   out[3] = all[3];
   out[4] = 3.0 * M * v_bar * v_bar;
   out[5] = N;
+  out[6] = piece_count;
+  out[7] = piece_mass;
   for (int k = 0; k < nbins; ++k) {
     table[k][LO] = edges[k];
     table[k][HI] = edges[k + 1];
-    table[k][ENERGETIC] = M > 0.0 ? all[5 + k] / M : 0.0;
+    table[k][ENERGETIC] = binned_total > 0.0 ? all[5 + k] / binned_total : 0.0;
     table[k][STATISTICAL_MASS] = table[k][STATISTICAL_NUMBER] = 0.0;
     if (!(M > 0.0 && N > 0.0 && v_bar > 0.0)) continue;
     const crushable::StatisticalCloud c{M, N, v_bar};
@@ -175,4 +204,100 @@ void ComputeCrushableFragments::compute_array()
 {
   invoked_array = update->ntimestep;
   totals(vector);
+}
+
+// Intact pieces: each unconverted element of the group starts with its own tag as label; labels
+// flow to the lowest across every face whose two elements have not failed, with the ghosts'
+// labels refreshed by forward communication, until no label changes on any rank. Then each piece's
+// mass and momentum are summed over the ranks.
+std::vector<ComputeCrushableFragments::Piece> ComputeCrushableFragments::find_pieces()
+{
+  const auto conn = CrushableMesh::find_connectivity(lmp, false);
+  const int elements_bit = group->bitmask[group->find(CrushableMesh::kElementsGroup)];
+  const int nall = atom->nlocal + atom->nghost;
+  label.assign(nall, 0.0);
+  broken.assign(nall, 1.0);
+  auto is_element = [&](int i) { return (atom->mask[i] & groupbit) && (atom->mask[i] & elements_bit); };
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (is_element(i)) {
+      label[i] = static_cast<double>(atom->tag[i]);
+      broken[i] = elements->carrier_scalars(i).failed;
+    }
+  comm_values = 2;
+  comm->forward_comm(this);
+  comm_values = 1;
+  while (true) {
+    int changed = 0, any = 0;
+    for (int i = 0; i < atom->nlocal; ++i) {
+      if (!is_element(i) || broken[i] > 0.5) continue;
+      for (int k = 0; k < 4; ++k) {
+        const int tag_n = atom->iarray[conn.faces][i][k];
+        const int n = tag_n > 0 ? atom->map(tag_n) : -1;
+        if (n < 0 || !is_element(n) || broken[n] > 0.5 || label[n] == 0.0) continue;
+        if (label[n] < label[i]) {
+          label[i] = label[n];
+          changed = 1;
+        }
+      }
+    }
+    MPI_Allreduce(&changed, &any, 1, MPI_INT, MPI_MAX, world);
+    if (!any) break;
+    comm->forward_comm(this);
+  }
+  // per label: mass and momentum, gathered on every rank
+  std::map<double, std::array<double, 4>> mine;
+  double **v = atom->v;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!is_element(i)) continue;
+    const double m = elements->carrier_mass(i);
+    auto &q = mine[label[i]];
+    q[0] += m;
+    for (int d = 0; d < 3; ++d) q[1 + d] += m * v[i][d];
+  }
+  std::vector<double> flat;
+  for (const auto &e : mine) {
+    flat.push_back(e.first);
+    flat.insert(flat.end(), e.second.begin(), e.second.end());
+  }
+  int n = static_cast<int>(flat.size());
+  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  int total = 0;
+  for (int r = 0; r < comm->nprocs; ++r) {
+    offsets[r] = total;
+    total += counts[r];
+  }
+  std::vector<double> all(total);
+  MPI_Allgatherv(flat.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, world);
+  std::map<double, std::array<double, 4>> merged;
+  for (int k = 0; k + 5 <= total; k += 5) {
+    auto &q = merged[all[k]];
+    for (int c = 0; c < 4; ++c) q[c] += all[k + 1 + c];
+  }
+  std::vector<Piece> out;
+  for (const auto &e : merged) {
+    const auto &q = e.second;
+    const double speed = std::sqrt(q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) / q[0];
+    out.push_back({q[0], speed});
+  }
+  return out;
+}
+
+int ComputeCrushableFragments::pack_forward_comm(int n, int *list, double *buf, int, int *)
+{
+  int m = 0;
+  for (int k = 0; k < n; ++k) {
+    buf[m++] = label[list[k]];
+    if (comm_values == 2) buf[m++] = broken[list[k]];
+  }
+  return m;
+}
+
+void ComputeCrushableFragments::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int k = first; k < first + n; ++k) {
+    label[k] = buf[m++];
+    if (comm_values == 2) broken[k] = buf[m++];
+  }
 }

@@ -25,6 +25,8 @@ class ComputeCrushableFragments : public Compute {
   void init() override;
   void compute_vector() override;
   void compute_array() override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
 
  private:
   std::string fix_id;
@@ -33,7 +35,15 @@ class ComputeCrushableFragments : public Compute {
   std::vector<double> edges;      // bin edges (kg or m/s)
   double nominal_size;            // b of the statistical theory's N = M / (rho_0 b^3) (m)
   double **table;                 // rows: bins; columns: lo, hi, energetic, statistical mass, number
-  void totals(double *out);       // the 6 values of the vector
+  void totals(double *out);       // the values of the vector
+  // intact pieces (keyword pieces): connected groups of unconverted elements
+  bool pieces;
+  std::vector<double> label, broken;    // per local+ghost carrier: piece label (lowest tag), failed
+  int comm_values;                      // what the forward communication carries: 1 label, 2 both
+  struct Piece {
+    double mass, speed;
+  };
+  std::vector<Piece> find_pieces();
 };
 
 }    // namespace LAMMPS_NS

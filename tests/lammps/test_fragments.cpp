@@ -138,6 +138,34 @@ TEST_F(Fragments, RecordsForThePostProcessingTool)
   EXPECT_EQ(snapshot_lines, particles);
 }
 
+TEST_F(Fragments, IntactPiecesAreConnectedElements)
+{
+  // two bodies, nothing eroded or failed: two intact pieces, each with its mass and its centre-of-mass
+  // speed, on any number of ranks
+  command("units si");
+  command("atom_style sphere");
+  command("atom_modify map array");
+  command("boundary s s s");
+  command("newton on");
+  command("comm_modify vel yes cutoff 3.0");
+  command("crushable/read_mesh " CRUSHABLE_TEST_DATA "/two_bodies.msh");
+  command("fix tet crushable_elements crushable/tet material plate " + kSAC7 + " material ball " + kSAC7);
+  command("velocity ball set 0 0 -12");
+  command("compute pieces all crushable/fragments tet speed pieces yes bins 0 5 20");
+  command("compute masses all crushable/fragments tet pieces yes bins 0 1e3 1e4 1e5");
+  command("thermo_style custom step c_pieces[7]");
+  command("run 0 post no");
+  EXPECT_EQ(equal_variable("c_pieces[7]"), 2.0);
+  const double plate = equal_variable("mass(plate)"), ball = equal_variable("mass(ball)");
+  EXPECT_NEAR(equal_variable("c_pieces[8]"), plate + ball, 1e-12 * (plate + ball));
+  EXPECT_NEAR(equal_variable("c_pieces[1][3]"), plate / (plate + ball), 1e-12);    // at rest
+  EXPECT_NEAR(equal_variable("c_pieces[2][3]"), ball / (plate + ball), 1e-12);     // at 12 m/s
+  // each piece is one fragment of its own mass, in the bin of that mass: together all the mass
+  double sum = 0.0;
+  for (int r = 1; r <= 3; ++r) sum += equal_variable("c_masses[" + std::to_string(r) + "][3]");
+  EXPECT_NEAR(sum, 1.0, 1e-12);
+}
+
 TEST_F(Fragments, BadArgumentsAreNamed)
 {
   command("units si");
