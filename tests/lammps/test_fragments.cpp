@@ -166,6 +166,25 @@ TEST_F(Fragments, IntactPiecesAreConnectedElements)
   EXPECT_NEAR(sum, 1.0, 1e-12);
 }
 
+TEST_F(Fragments, FailedElementsArePiecesOfTheirOwn)
+{
+  // the exploding cube without erosion: one piece at first; every element fails in tension and is
+  // then a piece of its own
+  auto lines = exploding_cube();
+  for (auto &l : lines)
+    if (l.find("erosion 1e-12") != std::string::npos) l.replace(l.find("erosion 1e-12"), 13, "erosion none");
+  lines.insert(lines.end() - 1, "compute pieces all crushable/fragments tet pieces yes");
+  lines.insert(lines.end() - 1, "compute failed crushable_elements reduce sum f_tet[8]");
+  lines.back() = "run 0 post no";
+  for (const auto &l : lines) command(l);
+  EXPECT_EQ(equal_variable("c_pieces[7]"), 1.0) << "the intact cube is one piece, on every rank count";
+  command("run 20 post no");
+  const double elements = equal_variable("count(crushable_elements)") / 1.0;
+  ASSERT_GT(elements, 0.0);
+  EXPECT_EQ(equal_variable("c_failed"), elements) << "not every element failed";
+  EXPECT_EQ(equal_variable("c_pieces[7]"), elements);
+}
+
 TEST_F(Fragments, BadArgumentsAreNamed)
 {
   command("units si");
