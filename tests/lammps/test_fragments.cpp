@@ -123,6 +123,7 @@ TEST_F(Fragments, RecordsForThePostProcessingTool)
   for (int r = 1; r <= 5; ++r)
     for (int c = 3; c <= 5; ++c) values.push_back(equal_variable("c_speeds[" + std::to_string(r) + "][" + std::to_string(c) + "]"));
   const double particles = equal_variable("count(crushable_particles)");
+  command("write_dump crushable_particles custom " + base + ".dump id type mass vx vy vz c_frag[1] c_frag[3]");
   if (me != 0) return;
   std::ofstream out(base + "_compute.txt");
   out.precision(17);
