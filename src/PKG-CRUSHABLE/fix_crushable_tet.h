@@ -100,6 +100,8 @@ class FixCrushableTet : public Fix {
     energy[VISCOUS] += e;
   }
   void report_particle_time_step(double dt) { dt_particles = dt; }
+  // particles made so far (the same on every rank)
+  bigint particle_count() const { return nparticles; }
 
   // layout of a carrier's state: a header, then the material's own state
   enum Header { kMaterial = 0, kErosionStrain, kAltitude0, kContactRadius, kConversionStep, kHeader };

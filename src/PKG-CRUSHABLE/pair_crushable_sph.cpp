@@ -140,7 +140,8 @@ void PairCrushableSph::init_style()
   double vmax = 0.0;
   MPI_Allreduce(&vmine, &vmax, 1, MPI_DOUBLE, MPI_MAX, world);
   hmax = eta * std::cbrt(vmax);
-  neighbor->add_request(this, NeighConst::REQ_FULL);
+  // occasional: built (after each reneighbouring) only once there are particles
+  neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
 }
 
 // particles of body b have atom type 2 nbodies + b + 1 (crushable/read_mesh)
@@ -181,6 +182,11 @@ void PairCrushableSph::fill(int i)
 void PairCrushableSph::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  if (elements->particle_count() == 0) {    // nothing to search for, nothing to compute
+    elements->report_particle_time_step(std::numeric_limits<double>::infinity());
+    return;
+  }
+  neighbor->build_one(list);    // a no-op unless atoms were reneighboured since the last build
   const int nall = atom->nlocal + atom->nghost;
   data.assign(static_cast<std::size_t>(kData) * nall, 0.0);
   for (int ii = 0; ii < list->inum; ++ii) {
