@@ -162,6 +162,18 @@ bool PairCrushableSph::interact(int i, int j) const
          (atom->type[i] - 1) % nbodies == (atom->type[j] - 1) % nbodies;
 }
 
+// For particles i, j that interact and lie within their support 2 h_ij: x_i - x_j and grad_i W_ij.
+bool PairCrushableSph::kernel_gradient(int i, int j, Vec3 &xij, Vec3 &grad) const
+{
+  if (!interact(i, j)) return false;
+  double **x = atom->x;
+  xij = Vec3(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
+  const double r = xij.norm(), h = 0.5 * (data[kData * i + 9] + data[kData * j + 9]);
+  if (!(r > 0.0) || r >= 2.0 * h) return false;
+  grad = crushable::cubic_spline_derivative(r, h) / r * xij;
+  return true;
+}
+
 // this step's values of local particle i
 void PairCrushableSph::fill(int i)
 {
@@ -196,7 +208,7 @@ void PairCrushableSph::compute(int eflag, int vflag)
   comm_size = kData;
   comm->forward_comm(this);
 
-  double **x = atom->x, **v = atom->v, **f = atom->f;
+  double **v = atom->v, **f = atom->f;
   // 1. velocity gradient and material update of the local particles; at the set-up of a run
   // (update->setupflag) only the forces of the stored stresses, as fix crushable/tet does
   const bool advance = update->setupflag == 0;
@@ -208,13 +220,9 @@ void PairCrushableSph::compute(int eflag, int vflag)
     const int *jlist = list->firstneigh[i];
     for (int jj = 0; jj < list->numneigh[i]; ++jj) {
       const int j = jlist[jj] & NEIGHMASK;
-      if (!interact(i, j)) continue;
-      const double *dj = &data[kData * j];
-      const Vec3 xij(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
-      const double r = xij.norm(), h = 0.5 * (data[kData * i + 9] + dj[9]);
-      if (!(r > 0.0) || r >= 2.0 * h) continue;
-      const Vec3 grad = crushable::cubic_spline_derivative(r, h) / r * xij;
-      const double Vj = dj[6];
+      Vec3 xij, grad;
+      if (!kernel_gradient(i, j, xij, grad)) continue;
+      const double Vj = data[kData * j + 6];
       const Vec3 vji(v[j][0] - v[i][0], v[j][1] - v[i][1], v[j][2] - v[i][2]);
       A += Vj * vji * grad.transpose();
       K -= Vj * xij * grad.transpose();
@@ -239,12 +247,10 @@ void PairCrushableSph::compute(int eflag, int vflag)
     const int *jlist = list->firstneigh[i];
     for (int jj = 0; jj < list->numneigh[i]; ++jj) {
       const int j = jlist[jj] & NEIGHMASK;
-      if (!interact(i, j)) continue;
+      Vec3 xij, grad;
+      if (!kernel_gradient(i, j, xij, grad)) continue;
       const double *dj = &data[kData * j];
-      const Vec3 xij(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
       const double r = xij.norm(), h = 0.5 * (di[9] + dj[9]);
-      if (!(r > 0.0) || r >= 2.0 * h) continue;
-      const Vec3 grad = crushable::cubic_spline_derivative(r, h) / r * xij;
       Mat3 sj;
       sj << dj[0], dj[3], dj[4], dj[3], dj[1], dj[5], dj[4], dj[5], dj[2];
       const Vec3 vij(v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]);

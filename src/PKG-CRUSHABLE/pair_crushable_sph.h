@@ -13,6 +13,8 @@ PairStyle(crushable/sph,PairCrushableSph);
 
 #include "pair.h"
 
+#include <Eigen/Core>
+
 #include <string>
 #include <vector>
 
@@ -50,6 +52,7 @@ class PairCrushableSph : public Pair {
 
   void allocate();
   bool interact(int i, int j) const;
+  bool kernel_gradient(int i, int j, Eigen::Vector3d &xij, Eigen::Vector3d &grad) const;
   void fill(int i);
 };
 

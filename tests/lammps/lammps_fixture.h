@@ -13,16 +13,21 @@
 #include <mpi.h>
 #include <string>
 
+// A quiet LAMMPS instance on comm with the crushable plugin loaded. LAMMPS keeps one global plugin
+// list: only one instance at a time may hold the plugin.
+inline LAMMPS_NS::LAMMPS *new_crushable_lammps(MPI_Comm comm)
+{
+  LAMMPS_NS::LAMMPS::argv args = {"crushable_test", "-log", "none", "-echo", "none", "-screen", "none", "-nocite"};
+  auto *l = new LAMMPS_NS::LAMMPS(args, comm);
+  l->input->one("plugin load " CRUSHABLE_PLUGIN_FILE);
+  return l;
+}
+
 class CrushableLammpsTest : public ::testing::Test {
  protected:
   LAMMPS_NS::LAMMPS *lmp = nullptr;
 
-  void SetUp() override
-  {
-    LAMMPS_NS::LAMMPS::argv args = {"crushable_test", "-log", "none", "-echo", "none", "-screen", "none", "-nocite"};
-    lmp = new LAMMPS_NS::LAMMPS(args, MPI_COMM_WORLD);
-    command("plugin load " CRUSHABLE_PLUGIN_FILE);
-  }
+  void SetUp() override { lmp = new_crushable_lammps(MPI_COMM_WORLD); }
 
   void TearDown() override
   {

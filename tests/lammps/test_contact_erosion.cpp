@@ -106,9 +106,7 @@ TEST_F(ContactErosion, SameParticlesOnOneAndAllRanks)
   delete lmp;
   lmp = nullptr;
   auto run = [](MPI_Comm comm) {
-    LAMMPS_NS::LAMMPS::argv args = {"crushable_test", "-log", "none", "-echo", "none", "-screen", "none", "-nocite"};
-    auto *l = new LAMMPS_NS::LAMMPS(args, comm);
-    l->input->one("plugin load " CRUSHABLE_PLUGIN_FILE);
+    auto *l = new_crushable_lammps(comm);
     for (const auto &line : corner_run()) l->input->one(line);
     l->input->one("run 400 post no");
     l->input->one("variable n equal f_tet[10]");
@@ -137,12 +135,7 @@ TEST_F(ContactErosion, RestartWithParticlesEndsWhereTheStraightRunEnds)
   delete lmp;
   lmp = nullptr;
   const std::string restart = "erosion_np" + std::to_string(nprocs()) + ".restart";
-  auto make = []() {
-    LAMMPS_NS::LAMMPS::argv args = {"crushable_test", "-log", "none", "-echo", "none", "-screen", "none", "-nocite"};
-    auto *l = new LAMMPS_NS::LAMMPS(args, MPI_COMM_WORLD);
-    l->input->one("plugin load " CRUSHABLE_PLUGIN_FILE);
-    return l;
-  };
+  auto make = []() { return new_crushable_lammps(MPI_COMM_WORLD); };
   auto probe = [](LAMMPS_NS::LAMMPS *l) {
     l->input->one("variable probe equal f_tet[10]+xcm(crushable_particles,z)+vcm(crushable_particles,z)+f_tet[1]");
     return l->input->variable->compute_equal("v_probe");
@@ -297,9 +290,7 @@ TEST_F(ContactErosion, ParticlesKeepTheirMaterial)
   // the same stress increments as an element would: sigma_xy = G (200 - 50) dt per step
   const auto elements = affine_core_stress(lmp, false);
   delete lmp;
-  LAMMPS_NS::LAMMPS::argv args = {"crushable_test", "-log", "none", "-echo", "none", "-screen", "none", "-nocite"};
-  lmp = new LAMMPS_NS::LAMMPS(args, MPI_COMM_WORLD);
-  command("plugin load " CRUSHABLE_PLUGIN_FILE);
+  lmp = new_crushable_lammps(MPI_COMM_WORLD);
   const auto particles = affine_core_stress(lmp, true);
   ASSERT_GT(particles[2], 0.0) << "no particles";
   EXPECT_EQ(equal_variable("count(crushable_elements)"), 0.0);

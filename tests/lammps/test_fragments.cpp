@@ -85,9 +85,7 @@ TEST_F(Fragments, SameCloudOnOneAndAllRanks)
   delete lmp;
   lmp = nullptr;
   auto run = [](MPI_Comm comm) {
-    LAMMPS_NS::LAMMPS::argv args = {"crushable_test", "-log", "none", "-echo", "none", "-screen", "none", "-nocite"};
-    auto *l = new LAMMPS_NS::LAMMPS(args, comm);
-    l->input->one("plugin load " CRUSHABLE_PLUGIN_FILE);
+    auto *l = new_crushable_lammps(comm);
     for (const auto &line : exploding_cube()) l->input->one(line);
     std::vector<double> r;
     for (const std::string v : {"c_cloud[1]", "c_cloud[2]", "c_cloud[3]", "c_cloud[4]", "c_cloud[4][3]", "c_speeds[2][3]"}) {
