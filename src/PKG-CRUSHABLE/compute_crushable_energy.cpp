@@ -5,14 +5,15 @@
    fix-ID (J), 2 internal work of its elements (J), 3 the total 1 + 2 + 10 + 11, 4 the balance error
    (total - total at the first evaluation) / (total at the first evaluation), 5-9 plastic,
    damage-heat, fracture, compaction and viscous work, 10 kinetic energy removed by conversions of
-   elements into particles (the nodes' motion relative to the particle), 11 potential energy of the
-   pair style (the contact). Without external work (free bodies, impact) the total is conserved, so
+   elements into particles (the nodes' motion relative to the particle), 11 potential energy of
+   pair crushable/contact at the last force evaluation (the pair reports it every step). Without external work (free bodies, impact) the total is conserved, so
    4 measures the error of the time integration and of everything that does not conserve energy.
 ------------------------------------------------------------------------- */
 
 #include "compute_crushable_energy.h"
 
 #include "crushable_mesh_arrays.h"
+#include "fix_crushable_tet.h"
 
 #include "atom.h"
 #include "error.h"
@@ -20,7 +21,6 @@
 #include "force.h"
 #include "group.h"
 #include "modify.h"
-#include "pair.h"
 #include "update.h"
 
 #include <cmath>
@@ -38,8 +38,6 @@ ComputeCrushableEnergy::ComputeCrushableEnergy(LAMMPS *lmp, int narg, char **arg
   fix_id = arg[3];
   vector_flag = 1;
   size_vector = 11;
-  peflag = 1;    // the contact's potential energy is tallied on the steps this compute is used
-  timeflag = 1;
   extvector = 1;
   vector = new double[size_vector];
 }
@@ -74,14 +72,7 @@ void ComputeCrushableEnergy::compute_vector()
   vector[0] = ke_all * force->mvv2e;
   vector[1] = elements->compute_vector(0);
   vector[9] = elements->compute_vector(7);
-  vector[10] = 0.0;
-  if (force->pair) {
-    if (update->eflag_global != invoked_vector)
-      error->all(FLERR, "compute crushable/energy: the pair energy was not tallied on step {}; use "
-                        "this compute on thermo or output steps only", update->ntimestep);
-    const double mine = force->pair->eng_vdwl + force->pair->eng_coul;
-    MPI_Allreduce(&mine, &vector[10], 1, MPI_DOUBLE, MPI_SUM, world);
-  }
+  vector[10] = dynamic_cast<FixCrushableTet *>(elements)->contact_energy_total();
   vector[2] = vector[0] + vector[1] + vector[9] + vector[10];
   if (!have_reference) {
     reference = vector[2];

@@ -263,9 +263,10 @@ void CrushableReadMesh::command(int narg, char **arg)
       if (nb < 0) atom->mask[n] |= surface_bit;    // a face on the body's boundary
     }
     atom->dvector[conn.volume][n] = table.tet_volume[e];
-    // the pinball of pair crushable/contact; interior elements need theirs too: a particle's
-    // contact radius grows only as far as every element of its body lets it
-    if (atom->radius_flag) atom->radius[n] = std::cbrt(3.0 * table.tet_volume[e] / (4.0 * MY_PI));
+    // the pinball of pair crushable/contact, on the surface only: interior elements stay out of the
+    // contact's (size-based) neighbour lists until erosion exposes them (fix crushable/tet)
+    if (atom->radius_flag)
+      atom->radius[n] = (atom->mask[n] & surface_bit) ? std::cbrt(3.0 * table.tet_volume[e] / (4.0 * MY_PI)) : 0.0;
     if (atom->rmass_flag) atom->rmass[n] = 0.0;    // the element's mass lives on its nodes
   }
 

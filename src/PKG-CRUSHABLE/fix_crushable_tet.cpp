@@ -70,7 +70,7 @@ FixCrushableTet::FixCrushableTet(LAMMPS *lmp, int narg, char **arg) :
     faces_index(-1), dt_conduction(std::numeric_limits<double>::infinity()), erosion_strain(0.5),
     erosion_altitude(0.1), orphans_pending(false), nparticles(0),
     dt_contact(std::numeric_limits<double>::infinity()),
-    dt_particles(std::numeric_limits<double>::infinity()), contact_overlap(0.0), nodes_bit(0), elements_bit(0),
+    dt_particles(std::numeric_limits<double>::infinity()), contact_overlap(0.0), contact_energy(0.0), nodes_bit(0), elements_bit(0),
     particles_bit(0), surface_bit(0)
 {
   if (narg < 6) utils::missing_cmd_args(FLERR, "fix crushable/tet", error);
@@ -299,6 +299,7 @@ void FixCrushableTet::initialise_states()
     bodies[k].material->init_state(&state[i][kHeader], theta[i]);
     state[i][kErosionStrain] = 0.0;
     state[i][kContactRadius] = kNewParticle;
+    state[i][kReleaseRadius] = kNewParticle;
     state[i][kConversionStep] = -1.0;
     int j[4];
     if (!find_nodes(i, j)) continue;
@@ -670,6 +671,13 @@ double FixCrushableTet::compute_vector(int n)
   return all;
 }
 
+double FixCrushableTet::contact_energy_total()
+{
+  double all = 0.0;
+  MPI_Allreduce(&contact_energy, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
+}
+
 // ---- global restart: the energy accumulators, summed over the ranks, go to rank 0 ----
 
 void FixCrushableTet::write_restart(FILE *fp)
@@ -798,6 +806,7 @@ int FixCrushableTet::pack_forward_comm(int n, int *list, double *buf, int, int *
     } else if (comm_pass == CommPass::Flags) {
       buf[m++] = atom->mask[list[k]];
       buf[m++] = atom->type[list[k]];
+      buf[m++] = atom->radius[list[k]];
     } else if (comm_pass == CommPass::NodeState) {
       const int i = list[k];
       for (int d = 0; d < 3; ++d) buf[m++] = atom->v[i][d];
@@ -820,6 +829,7 @@ void FixCrushableTet::unpack_forward_comm(int n, int first, double *buf)
     } else if (comm_pass == CommPass::Flags) {
       atom->mask[k] = static_cast<int>(buf[m++]);
       atom->type[k] = static_cast<int>(buf[m++]);
+      atom->radius[k] = buf[m++];
     } else if (comm_pass == CommPass::NodeState) {
       for (int d = 0; d < 3; ++d) atom->v[k][d] = buf[m++];
       for (int d = 0; d < 3; ++d) atom->f[k][d] = buf[m++];

@@ -72,12 +72,18 @@ class FixCrushableTet : public Fix {
   // nbodies + b + 1, its particles 2 nbodies + b + 1.
   // Collective; pair styles call it from init_style, before this fix's init.
   int body_count();
-  // Contact radius of particle i; kNewParticle until the contact pair first sets it.
+  // Contact radius of particle or surface element i within its body; kNewParticle until the contact
+  // pair first sets it. release_radius: a new particle's radius as an element (to count the
+  // contact energy the conversion releases).
   double &contact_radius(int i) { return state[i][kContactRadius]; }
+  double release_radius(int i) const { return state[i][kReleaseRadius]; }
   static constexpr double kNewParticle = -1.0e300;
   void report_contact_time_step(double dt) { dt_contact = dt; }
-  // largest pinball overlap of the step, delta / min(r_i, r_j)
+  // largest pinball overlap of the step, delta / min(r_i, r_j), and the contact's potential energy
+  // of this rank's carriers (every step, so that compute crushable/energy needs no energy tally)
   void report_contact_overlap(double ratio) { contact_overlap = ratio; }
+  void report_contact_energy(double e) { contact_energy = e; }
+  double contact_energy_total();    // collective
   // contact energy that a conversion releases (counted with the conversions' kinetic energy)
   void add_conversion_energy(double e) { energy[EROSION] += e; }
 
@@ -104,7 +110,15 @@ class FixCrushableTet : public Fix {
   bigint particle_count() const { return nparticles; }
 
   // layout of a carrier's state: a header, then the material's own state
-  enum Header { kMaterial = 0, kErosionStrain, kAltitude0, kContactRadius, kConversionStep, kHeader };
+  enum Header {
+    kMaterial = 0,
+    kErosionStrain,
+    kAltitude0,
+    kContactRadius,    // pair crushable/contact's radius within the body (kNewParticle: not yet set)
+    kReleaseRadius,    // that radius of a new particle while it was an element
+    kConversionStep,
+    kHeader
+  };
 
  private:
   struct BodyMaterial {
@@ -152,6 +166,7 @@ class FixCrushableTet : public Fix {
   double dt_contact;              // stable step of the contact pair on this rank (infinite: none)
   double dt_particles;            // stable step of the particles' SPH on this rank (infinite: none)
   double contact_overlap;         // largest overlap of the contact on this rank, last step
+  double contact_energy;          // the contact's potential energy on this rank, last step
   void write_output(int i, const crushable::PointScalars &s, const Eigen::Matrix3d &sigma, double volume);
   int nodes_bit, elements_bit, particles_bit, surface_bit;
   bool erodes(int i, const crushable::TetGeometry &g, double vol0) const;

@@ -7,9 +7,10 @@
    crushable_elements to crushable_particles. The nodes' lumped masses are then recomputed from the
    remaining elements (so each node gives up exactly the element's quarter, at its own velocity:
    mass and momentum are conserved to round-off); nodes left with no element stop, leave every group
-   and are deleted at the next reneighbouring. The new groups and types go to the ghost copies at
-   once (forward communication), and the fix asks for a reneighbouring at the next step, so that
-   pair crushable/sph, which lists particles only, sees the new ones.
+   and are deleted at the next reneighbouring. Face neighbours of the element join the surface and
+   get their pinball radius. The new groups, types and radii go to the ghost copies at once
+   (forward communication), and the fix asks for a reneighbouring at the next step, so that the
+   pair styles' lists hold the new particles and the newly exposed surface.
 ------------------------------------------------------------------------- */
 
 #include "fix_crushable_tet.h"
@@ -26,6 +27,14 @@
 
 #include <cmath>
 #include <vector>
+
+namespace {
+// radius of the sphere of volume V: the pinball of pair crushable/contact
+double pinball_radius(double volume)
+{
+  return std::cbrt(3.0 * volume / (4.0 * 3.14159265358979323846));
+}
+}    // namespace
 
 
 using namespace LAMMPS_NS;
@@ -85,6 +94,8 @@ void FixCrushableTet::convert_eroded()
     const int nbodies = atom->type[i] - atom->ivector[body_index][i] - 1;
     atom->type[i] += nbodies;
     atom->mask[i] = (atom->mask[i] & ~(elements_bit | surface_bit)) | particles_bit;
+    atom->radius[i] = pinball_radius(atom->dvector[volume_index][i]);
+    state[i][kReleaseRadius] = state[i][kContactRadius];
     state[i][kContactRadius] = kNewParticle;
     state[i][kConversionStep] = static_cast<double>(update->ntimestep);
     for (int k = 0; k < 4; ++k) {
@@ -102,8 +113,8 @@ void FixCrushableTet::convert_eroded()
     if ((atom->mask[i] & nodes_bit) && old_mass[i] > 0.0)
       for (int d = 0; d < 3; ++d) f[i][d] *= rmass[i] / old_mass[i];
   comm_pass = CommPass::Flags;    // new particles and surface elements, orphans, on the ghosts
-  comm->forward_comm(this, 2);
-  next_reneighbor = update->ntimestep + 1;    // new particles into pair crushable/sph's list
+  comm->forward_comm(this, 3);
+  next_reneighbor = update->ntimestep + 1;    // new particles and surface into the pair lists
 }
 
 // The face neighbours of eroded elements, some of them ghosts here, join crushable_surface on their
@@ -113,7 +124,11 @@ void FixCrushableTet::expose_neighbours()
   comm_pass = CommPass::Exposed;
   comm->reverse_comm(this, 1);
   for (int i = 0; i < atom->nlocal; ++i)
-    if (exposed[i] > 0.0 && (atom->mask[i] & elements_bit)) atom->mask[i] |= surface_bit;
+    if (exposed[i] > 0.0 && (atom->mask[i] & elements_bit) && !(atom->mask[i] & surface_bit)) {
+      atom->mask[i] |= surface_bit;
+      atom->radius[i] = pinball_radius(atom->dvector[volume_index][i]);
+      state[i][kContactRadius] = kNewParticle;    // the contact sets it to its clearance
+    }
 }
 
 // Deletes the local nodes that lost their last element (lumped_masses); as fix evaporate does.

@@ -8,14 +8,17 @@
    friction, no damping, potential energy 8/15 E* sqrt(R*) delta^(5/2). Pairs that interact:
      element - element   only of different bodies (atom types) and both on a surface
                          (group crushable_surface: a free face, also one exposed by erosion);
-     particle - element  elements of every body;
+     particle - element  surface elements of every body;
      particle - particle with pair crushable/sph in hybrid/overlay, particles of one body
                          interact through that alone.
-   Between different bodies every sphere has its radius r, before and after its element erodes, so
-   a conversion changes no contact across bodies. Within a body a particle overlaps the elements it
-   was cut from; there it has a contact radius of its own, which starts at its clearance to its
-   neighbours of the same body when it is made (no overlap, hence no impulse) and grows each step by
-   at most half of the smallest gap to them, up to r: growing never makes an overlap.
+   Only surface elements and particles have a pinball (atom->radius; 0 inside a body, until erosion
+   exposes an element), so the size-based neighbour list holds only them. Between different bodies
+   every sphere has its radius r, before and after its element erodes, so a conversion changes no
+   contact across bodies. Within a body a new particle overlaps the elements it was cut from, and a
+   newly exposed element the particles next to it; there each has a contact radius of its own, which
+   starts at its clearance to its neighbours of the same body (no overlap, hence no impulse) and
+   grows each step by at most half of the smallest gap to them, up to r: growing never makes an
+   overlap.
    The force on an element goes in equal quarters to its four nodes (its centroid is their mean).
    Each rank computes the force on its own carriers only, from a full neighbour list; the other side
    of a pair computes the exact negative from the same (communicated) positions and radii, so linear
@@ -165,7 +168,8 @@ bool PairCrushableContact::in_contact_set(int i, int j) const
   const int mi = atom->mask[i], mj = atom->mask[j];
   if (!(mi & (elements_bit | particles_bit)) || !(mj & (elements_bit | particles_bit))) return false;
   if ((mi & particles_bit) && (mj & particles_bit)) return !(sph_active && body(i) == body(j));
-  if ((mi & particles_bit) || (mj & particles_bit)) return true;
+  if (mi & particles_bit) return mj & (particles_bit | surface_bit);
+  if (mj & particles_bit) return mi & surface_bit;
   return atom->type[i] != atom->type[j] && (mi & surface_bit) && (mj & surface_bit);
 }
 
@@ -181,7 +185,7 @@ void PairCrushableContact::gather_radii()
     if (atom->mask[i] & particles_bit) {
       radius[i] = elements->contact_radius(i);
     } else if (atom->mask[i] & elements_bit) {
-      radius[i] = atom->radius[i];
+      radius[i] = (atom->mask[i] & surface_bit) ? elements->contact_radius(i) : 0.0;
       const int *tags = atom->iarray[nodes_index][i];
       double c[3] = {0.0, 0.0, 0.0};
       bool found = true;
@@ -202,30 +206,33 @@ void PairCrushableContact::gather_radii()
   comm->forward_comm(this);
 }
 
-// New particles take their clearance to their own body (half of it to another new particle), the
-// others grow by half of their smallest gap to it; none grows towards a new particle this step.
-void PairCrushableContact::set_particle_radii()
+// Contact radii within a body, for particles and surface elements: a new one (a new particle, a
+// newly exposed element, or any at the first step) takes its clearance to its body's neighbours
+// (half of it to another new one), the others grow by half of their smallest gap to them; none grows
+// towards a new one this step. Two elements of a body never touch.
+void PairCrushableContact::set_contact_radii()
 {
   double **x = atom->x;
   const double fresh = FixCrushableTet::kNewParticle;
   double released = 0.0;
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
-    if (!(atom->mask[i] & particles_bit)) continue;
+    const bool particle_i = atom->mask[i] & particles_bit;
+    if (!particle_i && !(atom->mask[i] & surface_bit)) continue;
     const bool new_i = radius[i] == fresh;
     double r = atom->radius[i], gap = std::numeric_limits<double>::infinity();
     const int *jlist = list->firstneigh[i];
     for (int jj = 0; jj < list->numneigh[i]; ++jj) {
       const int j = jlist[jj] & NEIGHMASK;
-      if (body(i) != body(j) || !(atom->mask[j] & particles_bit)) {
-        if (!in_contact_set(i, j) || body(i) != body(j)) continue;
-      }
+      const bool particle_j = atom->mask[j] & particles_bit;
+      if (body(i) != body(j) || !(particle_i || particle_j)) continue;
+      if (!particle_j && !(atom->mask[j] & surface_bit)) continue;
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
       const bool new_j = radius[j] == fresh;
-      // as an element, i touched the particles of its body with its pinball: that contact ends
-      if (new_i && !new_j && (atom->mask[j] & particles_bit))
-        released += energy(i, j, atom->radius[i] + radius[j] - d);
+      // as an element, a new particle i touched the particles of its body: that contact ends
+      if (new_i && particle_i && particle_j && !new_j && elements->release_radius(i) != fresh)
+        released += energy(i, j, elements->release_radius(i) + radius[j] - d);
       if (!in_contact_set(i, j)) continue;    // particles of one body with pair crushable/sph
       if (new_i) r = std::min(r, new_j ? 0.5 * d : d - radius[j]);
       else gap = std::min(gap, new_j ? 0.0 : d - radius[i] - radius[j]);
@@ -270,12 +277,12 @@ void PairCrushableContact::compute(int eflag, int vflag)
   missing_node = 0;
   gather_radii();
   if (update->setupflag == 0) {    // the radii change over steps, not at the set-up of a run
-    set_particle_radii();
+    set_contact_radii();
     gather_radii();
   }
 
   double **x = atom->x;
-  double dt_min = std::numeric_limits<double>::infinity(), overlap = 0.0;
+  double dt_min = std::numeric_limits<double>::infinity(), overlap = 0.0, potential = 0.0;
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
     if (!(atom->mask[i] & (elements_bit | particles_bit))) continue;
@@ -299,7 +306,9 @@ void PairCrushableContact::compute(int eflag, int vflag)
       fi[0] += scale * dx;
       fi[1] += scale * dy;
       fi[2] += scale * dz;
-      if (eflag_global) eng_vdwl += 0.5 * 8.0 / 15.0 * k0 * delta * delta * std::sqrt(delta);
+      const double u = 0.5 * 8.0 / 15.0 * k0 * delta * delta * std::sqrt(delta);    // half: each side
+      potential += u;
+      if (eflag_global) eng_vdwl += u;
       // stable step of the pair as a spring of stiffness dF/d delta on the reduced mass m_i / 2
       const double stiffness = 2.0 * k0 * std::sqrt(delta);
       dt_min = std::min(dt_min, 2.0 * std::sqrt(0.5 * elements->carrier_mass(i) / stiffness));
@@ -308,6 +317,7 @@ void PairCrushableContact::compute(int eflag, int vflag)
   }
   elements->report_contact_time_step(dt_min);
   elements->report_contact_overlap(overlap);
+  elements->report_contact_energy(potential);
   int missing = missing_node, any = 0;
   MPI_Allreduce(&missing, &any, 1, MPI_INT, MPI_MAX, world);
   if (any > 0)

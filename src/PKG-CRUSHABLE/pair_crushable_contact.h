@@ -52,7 +52,7 @@ class PairCrushableContact : public Pair {
   double energy(int i, int j, double delta) const;
   bool in_contact_set(int i, int j) const;
   void gather_radii();
-  void set_particle_radii();
+  void set_contact_radii();
   void add_force(int i, const double *fi);
 };
 
