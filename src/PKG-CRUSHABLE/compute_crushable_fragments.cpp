@@ -3,6 +3,8 @@
      mass | speed           bins of fragment mass (default) or of speed
      bins e0 e1 ... en      bin edges (kg or m/s); default: mass decades 1e-8 ... 1e-1 kg (Fig. 11a),
                             speeds 0, 100, ..., 1500 m/s (Fig. 11b)
+     sieve                  mass bins of Fig. 13 (the sieve classes of ref. [3] as masses), the edges
+                            the paper's Sec. 5.2 names: 0, 5.2e-6, 4e-5, 2.5e-3, 0.02, 1.3 kg
      nominal b              nominal fragment dimension of the statistical theory (m), default the
                             aggregate size 9.5 mm / sqrt(3) (paper Sec. 4.1)
      pieces yes|no          also count the intact pieces: connected groups of the group's
@@ -72,6 +74,10 @@ ComputeCrushableFragments::ComputeCrushableFragments(LAMMPS *lmp, int narg, char
     } else if (key == "pieces" && iarg + 1 < narg) {
       pieces = utils::logical(FLERR, arg[iarg + 1], false, lmp) != 0;
       iarg += 2;
+    } else if (key == "sieve") {
+      by_speed = false;
+      edges = {0.0, 5.2e-6, 4.0e-5, 2.5e-3, 0.02, 1.3};
+      ++iarg;
     } else if (key == "bins") {
       ++iarg;
       while (iarg < narg && utils::is_double(arg[iarg])) edges.push_back(utils::numeric(FLERR, arg[iarg++], false, lmp));
@@ -82,7 +88,7 @@ ComputeCrushableFragments::ComputeCrushableFragments(LAMMPS *lmp, int narg, char
       if (edges.front() < 0.0) error->all(FLERR, "compute crushable/fragments: bin edges must be >= 0");
     } else {
       error->all(FLERR, "compute crushable/fragments: unknown or incomplete keyword '{}'; expected mass, "
-                        "speed, 'bins e0 e1 ...', 'nominal b' or 'pieces yes|no'", key);
+                        "speed, sieve, 'bins e0 e1 ...', 'nominal b' or 'pieces yes|no'", key);
     }
   }
   if (edges.empty()) {

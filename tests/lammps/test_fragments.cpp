@@ -3,6 +3,9 @@
 // the same numbers on 1 and 2 ranks.
 #include "lammps_fixture.h"
 
+#include "compute.h"
+#include "modify.h"
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -194,6 +197,8 @@ TEST_F(Fragments, BadArgumentsAreNamed)
   expect_error("compute f all crushable/fragments tet bins 1", "bins needs at least two edges");
   expect_error("compute f all crushable/fragments tet nominal -1", "nominal fragment size must be > 0 m");
   expect_error("compute f all crushable/fragments tet colour", "unknown or incomplete keyword 'colour'");
+  command("compute sieve all crushable/fragments tet sieve");
+  EXPECT_EQ(lmp->modify->get_compute_by_id("sieve")->size_array_rows, 5);    // Fig. 13's five classes
   expect_error("compute f all crushable/fragments/atom", "needs exactly one argument");
   expect_error("fix f all crushable/fragments/output tet -1 x.csv", "N must be >= 0");
   expect_error("fix f all crushable/fragments/output tet 10", "needs: fix-ID N file");
