@@ -626,12 +626,7 @@ void FixCrushableTet::write_output(int i, const crushable::PointScalars &s, cons
   o[5] = s.fragment_size;
   o[6] = s.density;
   o[7] = s.failed;
-  o[8] = sigma(0, 0);
-  o[9] = sigma(1, 1);
-  o[10] = sigma(2, 2);
-  o[11] = sigma(0, 1);
-  o[12] = sigma(0, 2);
-  o[13] = sigma(1, 2);
+  crushable::to_voigt(sigma, &o[8]);
   o[14] = volume;
 }
 

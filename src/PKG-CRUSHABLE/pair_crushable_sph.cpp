@@ -178,13 +178,7 @@ bool PairCrushableSph::kernel_gradient(int i, int j, Vec3 &xij, Vec3 &grad) cons
 void PairCrushableSph::fill(int i)
 {
   double *d = &data[kData * i];
-  const Mat3 s = elements->particle_stress(i);
-  d[0] = s(0, 0);
-  d[1] = s(1, 1);
-  d[2] = s(2, 2);
-  d[3] = s(0, 1);
-  d[4] = s(0, 2);
-  d[5] = s(1, 2);
+  crushable::to_voigt(elements->particle_stress(i), d);
   d[6] = elements->reference_volume(i);
   d[7] = atom->rmass[i];
   d[8] = elements->particle_sound_speed(i);
@@ -240,8 +234,7 @@ void PairCrushableSph::compute(int eflag, int vflag)
     const int i = list->ilist[ii];
     if (!(atom->mask[i] & particles_bit)) continue;
     const double *di = &data[kData * i];
-    Mat3 si;
-    si << di[0], di[3], di[4], di[3], di[1], di[5], di[4], di[5], di[2];
+    const Mat3 si = crushable::from_voigt(di);
     Vec3 fi = Vec3::Zero();
     double vmax = 0.0;
     const int *jlist = list->firstneigh[i];
@@ -251,8 +244,7 @@ void PairCrushableSph::compute(int eflag, int vflag)
       if (!kernel_gradient(i, j, xij, grad)) continue;
       const double *dj = &data[kData * j];
       const double r = xij.norm(), h = 0.5 * (di[9] + dj[9]);
-      Mat3 sj;
-      sj << dj[0], dj[3], dj[4], dj[3], dj[1], dj[5], dj[4], dj[5], dj[2];
+      const Mat3 sj = crushable::from_voigt(dj);
       const Vec3 vij(v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]);
       const double approach = vij.dot(xij);
       double q = 0.0;

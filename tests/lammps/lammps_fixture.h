@@ -12,6 +12,8 @@
 #include <functional>
 #include <mpi.h>
 #include <string>
+#include <utility>
+#include <vector>
 
 // A quiet LAMMPS instance on comm with the crushable plugin loaded. LAMMPS keeps one global plugin
 // list: only one instance at a time may hold the plugin.
@@ -21,6 +23,18 @@ inline LAMMPS_NS::LAMMPS *new_crushable_lammps(MPI_Comm comm)
   auto *l = new LAMMPS_NS::LAMMPS(args, comm);
   l->input->one("plugin load " CRUSHABLE_PLUGIN_FILE);
   return l;
+}
+
+// The same run on rank 0 alone (MPI_COMM_SELF), its results sent to every rank, and on all ranks:
+// {serial, all}. run(comm) returns n numbers.
+template <typename Run> std::pair<std::vector<double>, std::vector<double>> serial_and_all(Run run, int n)
+{
+  int me = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  std::vector<double> serial(n, 0.0);
+  if (me == 0) serial = run(MPI_COMM_SELF);
+  MPI_Bcast(serial.data(), n, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  return {serial, run(MPI_COMM_WORLD)};
 }
 
 class CrushableLammpsTest : public ::testing::Test {

@@ -117,12 +117,7 @@ TEST_F(ContactErosion, SameParticlesOnOneAndAllRanks)
     delete l;
     return r;
   };
-  int me = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  std::vector<double> serial(3, 0.0);
-  if (me == 0) serial = run(MPI_COMM_SELF);
-  MPI_Bcast(serial.data(), 3, MPI_DOUBLE, 0, MPI_COMM_WORLD);
-  const auto all = run(MPI_COMM_WORLD);
+  const auto [serial, all] = serial_and_all(run, 3);
   EXPECT_GT(serial[0], 0.0);
   EXPECT_EQ(all[0], serial[0]);
   EXPECT_NEAR(all[1], serial[1], 1e-12 * serial[1]);

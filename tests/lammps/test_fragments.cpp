@@ -98,12 +98,7 @@ TEST_F(Fragments, SameCloudOnOneAndAllRanks)
     delete l;
     return r;
   };
-  int me = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  std::vector<double> serial(6, 0.0);
-  if (me == 0) serial = run(MPI_COMM_SELF);
-  MPI_Bcast(serial.data(), 6, MPI_DOUBLE, 0, MPI_COMM_WORLD);
-  const auto all = run(MPI_COMM_WORLD);
+  const auto [serial, all] = serial_and_all(run, 6);
   for (int k = 0; k < 6; ++k) EXPECT_NEAR(all[k], serial[k], 1e-9 * std::fabs(serial[k]) + 1e-15) << "value " << k;
 }
 

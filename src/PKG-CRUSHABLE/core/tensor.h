@@ -17,6 +17,22 @@ inline double von_mises(const Mat3 &s) { return std::sqrt(1.5 * s.cwiseProduct(s
 // Effective strain rate sqrt(2/3 d:d) of a deviatoric rate d (paper after eq. 20).
 inline double effective_rate(const Mat3 &d) { return std::sqrt(2.0 / 3.0 * d.cwiseProduct(d).sum()); }
 inline double ddot(const Mat3 &a, const Mat3 &b) { return a.cwiseProduct(b).sum(); }
+// A symmetric tensor as its 6 components xx, yy, zz, xy, xz, yz (LAMMPS's order), and back.
+inline void to_voigt(const Mat3 &a, double *v)
+{
+  v[0] = a(0, 0);
+  v[1] = a(1, 1);
+  v[2] = a(2, 2);
+  v[3] = a(0, 1);
+  v[4] = a(0, 2);
+  v[5] = a(1, 2);
+}
+inline Mat3 from_voigt(const double *v)
+{
+  Mat3 a;
+  a << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
+  return a;
+}
 
 // exp(L dt) in the approximation of eq. (60): 1 + sin(W)/W L dt + (1 - cos W)/W^2 (L dt)^2 with
 // W = sqrt(1/2 L:L) dt; exact for skew L. Used to update the elastic deformation gradient.
