@@ -7,6 +7,7 @@ add_library(crushable_core STATIC
   core/deformation_history.cpp
   core/element_material.cpp
   core/erosion.cpp
+  core/face_coverage.cpp
   core/fragments.cpp
   core/gmsh_reader.cpp
   core/johnson_cook.cpp
@@ -37,6 +38,7 @@ set_target_properties(crushable-material-point PROPERTIES RUNTIME_OUTPUT_DIRECTO
 # MPI and OpenMP flags; at run time the symbols come from the host lmp, which is that same library.
 add_library(crushableplugin MODULE
   crushable_plugin.cpp
+  compute_crushable_crater.cpp
   compute_crushable_energy.cpp
   compute_crushable_fragments.cpp
   compute_crushable_fragments_atom.cpp

@@ -7,6 +7,7 @@
 #include "version.h"
 
 #include "crushable_read_mesh.h"
+#include "compute_crushable_crater.h"
 #include "compute_crushable_energy.h"
 #include "compute_crushable_fragments.h"
 #include "compute_crushable_fragments_atom.h"
@@ -60,6 +61,11 @@ Compute *fragments_creator(LAMMPS *lmp, int argc, char **argv)
   return new ComputeCrushableFragments(lmp, argc, argv);
 }
 
+Compute *crater_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new ComputeCrushableCrater(lmp, argc, argv);
+}
+
 Compute *fragments_atom_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new ComputeCrushableFragmentsAtom(lmp, argc, argv);
@@ -111,6 +117,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   fragments_atom.info = "crushable: fragments of each particle (energetic theory, eq. 32)";
   fragments_atom.creator.v2 = (lammpsplugin_factory2 *) &fragments_atom_creator;
   (*reg)(&fragments_atom, lmp);
+  lammpsplugin_t crater = compute;
+  crater.name = "crushable/crater";
+  crater.info = "crushable: hole and crater diameters on a target face (Table 3)";
+  crater.creator.v2 = (lammpsplugin_factory2 *) &crater_creator;
+  (*reg)(&crater, lmp);
   lammpsplugin_t vtk = fix;
   vtk.name = "crushable/vtk";
   vtk.info = "crushable: ParaView output of the tetrahedral mesh";

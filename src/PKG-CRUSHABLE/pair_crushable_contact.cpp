@@ -155,10 +155,9 @@ int PairCrushableContact::body(int i) const
   return (atom->type[i] - 1) % nbodies;
 }
 
-// The reach r_i + r_j of a pair: particles of the same body use their contact radius.
+// The reach r_i + r_j of a pair, of their contact radii (at most their pinballs' radii).
 double PairCrushableContact::reach(int i, int j) const
 {
-  if (body(i) != body(j)) return atom->radius[i] + atom->radius[j];
   return radius[i] + radius[j];
 }
 
@@ -206,10 +205,12 @@ void PairCrushableContact::gather_radii()
   comm->forward_comm(this);
 }
 
-// Contact radii within a body, for particles and surface elements: a new one (a new particle, a
-// newly exposed element, or any at the first step) takes its clearance to its body's neighbours
-// (half of it to another new one), the others grow by half of their smallest gap to them; none grows
-// towards a new one this step. Two elements of a body never touch.
+// Contact radii of particles and surface elements: a new one (a new particle, a newly exposed
+// element, or any at the first step) takes its clearance to the pinballs it may touch, of its own
+// body and of the others (half of it to another new one), the others grow by half of their smallest
+// gap to them; none grows towards a new one this step. So no pinball ever appears or grows into an
+// overlap: an element exposed under the penetrator, or a particle made there, would otherwise start
+// deep in contact and the penalty would create energy. Two elements of a body never touch.
 void PairCrushableContact::set_contact_radii()
 {
   double **x = atom->x;
@@ -225,13 +226,13 @@ void PairCrushableContact::set_contact_radii()
     for (int jj = 0; jj < list->numneigh[i]; ++jj) {
       const int j = jlist[jj] & NEIGHMASK;
       const bool particle_j = atom->mask[j] & particles_bit;
-      if (body(i) != body(j) || !(particle_i || particle_j)) continue;
-      if (!particle_j && !(atom->mask[j] & surface_bit)) continue;
+      if (!particle_j && !(atom->mask[j] & surface_bit)) continue;    // j has no pinball
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
       const bool new_j = radius[j] == fresh;
-      // as an element, a new particle i touched the particles of its body: that contact ends
-      if (new_i && particle_i && particle_j && !new_j && elements->release_radius(i) != fresh)
+      // as a surface element, a new particle i touched the other bodies and the particles of its
+      // own body: those contacts end (their energy is counted as released by the conversion)
+      if (new_i && particle_i && !new_j && elements->release_radius(i) != fresh && (body(i) != body(j) || particle_j))
         released += energy(i, j, elements->release_radius(i) + radius[j] - d);
       if (!in_contact_set(i, j)) continue;    // particles of one body with pair crushable/sph
       if (new_i) r = std::min(r, new_j ? 0.5 * d : d - radius[j]);
@@ -281,7 +282,8 @@ void PairCrushableContact::compute(int eflag, int vflag)
     gather_radii();
   }
 
-  double **x = atom->x;
+  double **x = atom->x, **v = atom->v;
+  const double skin = neighbor->skin;
   double dt_min = std::numeric_limits<double>::infinity(), overlap = 0.0, potential = 0.0;
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
@@ -295,7 +297,16 @@ void PairCrushableContact::compute(int eflag, int vflag)
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
       const double rij = reach(i, j);
-      if (rij <= 0.0 || rsq >= rij * rij) continue;
+      if (rij <= 0.0) continue;
+      // a pair closing fast must not overlap deeply within one step (the penalty's energy would
+      // jump): the step lets it approach at most a quarter of the smaller radius (pairs within the
+      // neighbour skin count, so that a contact is never entered deeper than that)
+      const double approach = (v[i][0] - v[j][0]) * dx + (v[i][1] - v[j][1]) * dy + (v[i][2] - v[j][2]) * dz;
+      if (approach < 0.0 && rsq < (rij + skin) * (rij + skin)) {
+        const double closing = -approach / std::sqrt(rsq);
+        dt_min = std::min(dt_min, 0.25 * std::min(atom->radius[i], atom->radius[j]) / closing);
+      }
+      if (rsq >= rij * rij) continue;
       const double d = std::sqrt(rsq);
       const double delta = rij - d;
       overlap = std::max(overlap, delta / std::min(atom->radius[i], atom->radius[j]));

@@ -198,3 +198,75 @@ TEST_F(Fragments, BadArgumentsAreNamed)
   expect_error("fix f all crushable/fragments/output tet -1 x.csv", "N must be >= 0");
   expect_error("fix f all crushable/fragments/output tet 10", "needs: fix-ID N file");
 }
+
+// compute crushable/crater on the x = 0.02 face (0.01 x 0.01 m) of the SAC-7 box: nothing while
+// intact; the whole face once every element has failed (crater) or eroded (hole); areas times 2^n
+// with n symmetry planes; the same on 1 and 2 ranks.
+namespace {
+const std::string kBox = CRUSHABLE_TEST_BINARY_DATA "/box.msh";
+std::vector<std::string> box_under_tension(const std::string &erosion)
+{
+  return {"units si", "atom_style sphere", "atom_modify map array", "boundary s s s", "newton on",
+          "comm_modify vel yes cutoff 0.006", "crushable/read_mesh " + kBox,
+          "fix tet crushable_elements crushable/tet material block " + kSAC7 + " erosion " + erosion,
+          "fix nve crushable_nodes nve", "variable vx atom 2.0e5*(x-0.01)",
+          "variable vy atom 2.0e5*(y-0.005)", "variable vz atom 2.0e5*(z-0.005)",
+          "velocity crushable_nodes set v_vx v_vy v_vz", "timestep 1e-8",
+          "compute crater all crushable/crater tet xmax centre 0.005 0.005",
+          "compute half all crushable/crater tet xmax centre 0.005 0.005 symmetry 1 cells 200",
+          "compute dmin crushable_elements reduce min f_tet[2]", "thermo_style custom step c_crater[3] c_half[3]",
+          "run 0 post no"};
+}
+}    // namespace
+
+TEST_F(Fragments, CraterOfAnIntactThenFailedFace)
+{
+  for (const auto &l : box_under_tension("none")) command(l);
+  EXPECT_EQ(equal_variable("c_crater[1]"), 0.0);
+  EXPECT_EQ(equal_variable("c_crater[2]"), 0.0);
+  command("run 60 post no");
+  ASSERT_GE(equal_variable("c_dmin"), 0.95) << "not every element failed in tension";
+  EXPECT_EQ(equal_variable("c_crater[3]"), 0.0) << "no element eroded: no hole";
+  // the failed face is all crater: the raster window, the face's rectangle at the first evaluation
+  const double face = 1e-4;
+  EXPECT_NEAR(equal_variable("c_crater[4]"), face, 1e-9 * face);
+  EXPECT_NEAR(equal_variable("c_half[4]"), 2.0 * face, 1e-9 * face);
+  EXPECT_NEAR(equal_variable("c_crater[2]"), 2.0 * std::sqrt(face / M_PI), 1e-9);
+}
+
+TEST_F(Fragments, HoleOfAnErodedFaceOnOneAndAllRanks)
+{
+  delete lmp;
+  lmp = nullptr;
+  // every element erodes at the first step: the face is all hole, on any number of ranks
+  auto run = [](MPI_Comm comm) {
+    auto *l = new_crushable_lammps(comm);
+    for (const auto &line : box_under_tension("1e-12")) l->input->one(line);
+    l->input->one("run 2 post no");
+    std::vector<double> r;
+    for (const std::string v : {"c_crater[3]", "c_crater[4]", "c_half[3]", "count(crushable_elements)"}) {
+      l->input->one("variable q equal " + v);
+      r.push_back(l->input->variable->compute_equal("v_q"));
+    }
+    delete l;
+    return r;
+  };
+  const auto [serial, all] = serial_and_all(run, 4);
+  const double face = 1e-4;
+  EXPECT_EQ(serial[3], 0.0) << "elements left";
+  for (const auto *r : {&serial, &all}) {
+    EXPECT_NEAR((*r)[0], face, 1e-9 * face);
+    EXPECT_NEAR((*r)[1], face, 1e-9 * face) << "the crater includes the hole";
+    EXPECT_NEAR((*r)[2], 2.0 * face, 1e-9 * face);
+  }
+}
+
+TEST_F(Fragments, CraterErrorsAreNamed)
+{
+  for (const auto &l : box_under_tension("none")) command(l);
+  expect_error("compute bad all crushable/crater tet", "needs the ID of a fix crushable/tet and a face group");
+  expect_error("compute bad all crushable/crater tet xmax symmetry 3", "symmetry is the number of symmetry planes");
+  expect_error("compute bad all crushable/crater tet xmax damage 0", "damage must be in \\(0, 1\\]");
+  command("compute bad all crushable/crater tet nowhere");
+  expect_error("run 0 post no", "face group nowhere does not exist");
+}
