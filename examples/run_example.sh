@@ -2,7 +2,8 @@
 # The project's main examples, run by `scripts/crushable example`: (1) the small perforation mesh of
 # the paper's Sec. 5.1, written by gmsh and read into LAMMPS; (2) spall of a SAC-7 bar, the most
 # complete dynamic example so far (elements, concrete model, tensile failure, energy balance); (3) a
-# tungsten sphere through a thin concrete plate (contact, erosion, particles).
+# tungsten sphere through a thin concrete plate (contact, erosion, particles); (4) the paper's
+# perforation run on the small mesh (examples/perforation/in.perforation, Table 3).
 # Output goes to ${CRUSHABLE_OUTPUT:-build/examples}.
 set -euo pipefail
 lmp=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
@@ -16,4 +17,8 @@ gmsh -3 "$here/spall/bar.geo" -o spall_bar.msh -v 2 >> gmsh.log 2>&1 || { cat gm
 "$lmp" -in "$here/spall/in.spall" -var mesh spall_bar.msh -log log.spall | grep -E "^(spall|energy|SPALL|ENERGY)"
 gmsh -3 "$here/thin_plate/thin_plate.geo" -o thin_plate.msh -v 2 >> gmsh.log 2>&1 || { cat gmsh.log; exit 1; }
 "$lmp" -in "$here/thin_plate/in.thin_plate" -var mesh thin_plate.msh -log log.thin_plate | grep -E "^(thin|conservation|.*CHECK FAILED)"
+# the paper's perforation (Sec. 5.1) on the small mesh, to 150 us: the Table 3 row and the checks
+gmsh -3 "$here/perforation/perforation.geo" -o perforation_small.msh -v 2 >> gmsh.log 2>&1 || { cat gmsh.log; exit 1; }
+"$lmp" -in "$here/perforation/in.perforation" -var mesh perforation_small.msh -log log.perforation_small \
+  | grep -E "^(perforation|Table|fragments|conservation|Fig|.*CHECK FAILED)"
 echo "[crushable] example output in $out"

@@ -102,11 +102,12 @@ set_tests_properties(lammps_serial lammps_mpi2 PROPERTIES
 # ---- examples through bin/lmp, serially and on 2 ranks: the plugin is found through
 # LAMMPS_PLUGIN_PATH alone, and each input's own physics checks must hold ----
 set(EXAMPLES ${PROJECT_SOURCE_DIR}/examples)
-# crushable_example(NAME GEO INPUT MESH PASS_REGEX): gmsh writes MESH from GEO, lmp runs INPUT on it
+# crushable_example(NAME GEO INPUT MESH PASS_REGEX [lmp arguments...]): gmsh writes MESH from GEO,
+# lmp runs INPUT on it
 function(crushable_example name geo input mesh pass)
   add_test(NAME gmsh_${name} COMMAND ${GMSH_PROGRAM} -3 ${EXAMPLES}/${geo} -o ${TEST_BINARY_DATA}/${mesh} -v 2)
   set_tests_properties(gmsh_${name} PROPERTIES FIXTURES_SETUP mesh_${name})
-  set(args -in ${EXAMPLES}/${input} -var mesh ${mesh} -log none -echo none)
+  set(args -in ${EXAMPLES}/${input} -var mesh ${mesh} -log none -echo none ${ARGN})
   add_test(NAME example_${name}_serial COMMAND ${CMAKE_BINARY_DIR}/bin/lmp ${args}
            WORKING_DIRECTORY ${TEST_BINARY_DATA})
   add_test(NAME example_${name}_mpi2
@@ -126,6 +127,12 @@ crushable_example(perforation_mesh perforation/perforation.geo perforation/in.pe
 crushable_example(spall spall/bar.geo spall/in.spall spall_bar.msh "spall: failed elements [1-9][0-9]*")
 crushable_example(thin_plate thin_plate/thin_plate.geo thin_plate/in.thin_plate thin_plate.msh
                   "thin plate: sphere at [0-9]")
+# the paper's perforation (Sec. 5.1) on the small mesh, until the sphere is through (45 us): it
+# perforates, mass and momentum are conserved, the energy balance holds within 1%, the fragment
+# fractions sum to one (in.perforation); the 150 us run is the example, not a test
+crushable_example(perforation perforation/perforation.geo perforation/in.perforation perforation_run.msh
+  "Table 3: V_R [0-9.]+ m/s.*energetic mass fractions in the bins: by mass 1.0000, by speed 1.0000"
+  -var t_end 45 -var tag ci)
 
 # ---- the material figures (doc/materials.md): the script runs, and compaction dissipates (27) ----
 add_test(NAME material_figures

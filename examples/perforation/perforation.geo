@@ -1,10 +1,18 @@
 // Perforation scenario of Clayton's Sec. 5.1, half model (symmetry plane z = 0):
 // SAC-7 concrete plate 25.4 x 102 x 102 mm, tungsten-alloy sphere of 7.94 mm diameter moving along +x.
-// The plate mesh is graded from h_fine at the impact point to h_coarse at the edges.
-// Sizes can be set from the command line: gmsh -3 -setnumber h_fine 0.002 perforation.geo
+// The plate mesh is graded from h_fine within r_fine of the impact axis (through the plate) to h_coarse at
+// the edges (the paper's "reduced gradually with increasing distance from the location of impact").
+// Sizes are set from the command line; the three meshes of the example (in.perforation):
+//   small  (~6.4k, default):       gmsh -3 perforation.geo
+//   coarse (~99k, paper 102 144):  gmsh -3 -setnumber h_fine 0.0009 -setnumber h_coarse 0.005 ...
+//   fine   (~240k, paper 244 512): gmsh -3 -setnumber h_fine 0.00065 -setnumber h_coarse 0.004 ...
+// (examples/perforation/make_meshes.sh writes all three).
 SetFactory("OpenCASCADE");
 
-DefineConstant[ h_fine = 0.003, h_coarse = 0.012, h_sphere = 0.0015, gap = 0.0005 ];
+DefineConstant[ h_fine = 0.0025, h_coarse = 0.01, h_sphere = 0, r_fine = 0.015, gap = 0.0005 ];
+If (h_sphere <= 0)
+  h_sphere = h_fine;
+EndIf
 
 t = 0.0254;      // plate thickness (m)
 w = 0.102;       // plate width and height (m)
@@ -24,14 +32,19 @@ Physical Surface("symmetry") = Surface In BoundingBox{-1, -1, -eps, 1, 1, eps};
 Physical Surface("impact_face") = Surface In BoundingBox{-eps, -w, -eps, eps, w, w};
 Physical Surface("exit_face") = Surface In BoundingBox{t - eps, -w, -eps, t + eps, w, w};
 
-// graded target mesh: fine near the impact point, coarse at the edges
+// graded target mesh: fine near the axis through the plate, coarse at the edges
+exit_point = newp;
+Point(exit_point) = {t, 0, 0};
+axis = newl;
+Line(axis) = {impact_point, exit_point};
 Field[1] = Distance;
-Field[1].PointsList = {impact_point};
+Field[1].CurvesList = {axis};
+Field[1].NumPointsPerCurve = 50;
 Field[2] = Threshold;
 Field[2].InField = 1;
 Field[2].SizeMin = h_fine;
 Field[2].SizeMax = h_coarse;
-Field[2].DistMin = 2 * r;
+Field[2].DistMin = r_fine;
 Field[2].DistMax = w / 2;
 Field[3] = Ball;                        // the projectile at its own size
 Field[3].Radius = r * 1.05;
