@@ -12,13 +12,11 @@
      particle - particle with pair crushable/sph in hybrid/overlay, particles of one body
                          interact through that alone.
    Only surface elements and particles have a pinball (atom->radius; 0 inside a body, until erosion
-   exposes an element), so the size-based neighbour list holds only them. Between different bodies
-   every sphere has its radius r, before and after its element erodes, so a conversion changes no
-   contact across bodies. Within a body a new particle overlaps the elements it was cut from, and a
-   newly exposed element the particles next to it; there each has a contact radius of its own, which
-   starts at its clearance to its neighbours of the same body (no overlap, hence no impulse) and
-   grows each step by at most half of the smallest gap to them, up to r: growing never makes an
-   overlap.
+   exposes an element), so the size-based neighbour list holds only them. Contact acts between
+   contact radii, at most r: a new particle or a newly exposed element starts at its clearance to
+   every sphere it may touch, of its own body and of the others (no overlap, hence no impulse), and
+   each radius grows each step by at most half of its smallest gap, up to r: growing never makes an
+   overlap. The contact energy a converted element held is released and counted by the fix.
    The force on an element goes in equal quarters to its four nodes (its centroid is their mean).
    Each rank computes the force on its own carriers only, from a full neighbour list; the other side
    of a pair computes the exact negative from the same (communicated) positions and radii, so linear
