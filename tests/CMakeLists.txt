@@ -46,6 +46,7 @@ add_executable(test_core
   core/test_johnson_cook.cpp
   core/test_metal_parameters.cpp
   core/test_mie_gruneisen.cpp
+  core/test_neighbour_search.cpp
   core/test_parameter_file.cpp
   core/test_sph_kernel.cpp
   core/test_tet_adjacency.cpp

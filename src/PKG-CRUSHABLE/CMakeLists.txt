@@ -14,6 +14,7 @@ add_library(crushable_core STATIC
   core/material_point.cpp
   core/metal_parameters.cpp
   core/mie_gruneisen.cpp
+  core/neighbour_search.cpp
   core/parameter_file.cpp
   core/sph_kernel.cpp
   core/tensor.cpp
@@ -43,6 +44,7 @@ add_library(crushableplugin MODULE
   compute_crushable_fragments.cpp
   compute_crushable_fragments_atom.cpp
   crushable_mesh_arrays.cpp
+  crushable_neighbour_lists.cpp
   crushable_read_mesh.cpp
   fix_crushable_fragments_output.cpp
   fix_crushable_tet.cpp

@@ -12,7 +12,7 @@
      particle - particle with pair crushable/sph in hybrid/overlay, particles of one body
                          interact through that alone.
    Only surface elements and particles have a pinball (atom->radius; 0 inside a body, until erosion
-   exposes an element), so the size-based neighbour list holds only them. Contact acts between
+   exposes an element), so the neighbour lists (crushable_neighbour_lists.h) hold only them. Contact acts between
    contact radii, at most r: a new particle or a newly exposed element starts at its clearance to
    every sphere it may touch, of its own body and of the others (no overlap, hence no impulse), and
    each radius grows each step by at most half of its smallest gap, up to r: growing never makes an
@@ -37,7 +37,6 @@
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
-#include "neigh_list.h"
 #include "neighbor.h"
 #include "update.h"
 
@@ -57,7 +56,7 @@ PairCrushableContact::PairCrushableContact(LAMMPS *lmp) :
   restartinfo = 0;
   one_coeff = 0;
   comm_forward = 4;
-  finitecutflag = 1;    // 'neighbor multi' with 'neigh_modify collection/interval' sorts by radius
+  finitecutflag = 1;    // inputs may still say 'neighbor multi' with 'collection/interval'
   no_virial_fdotr_compute = 1;    // forces go to the nodes, not to the atoms x f refers to
 }
 
@@ -131,8 +130,8 @@ void PairCrushableContact::init_style()
       rmine = std::max(rmine, std::cbrt(3.0 * elements->reference_volume(i) / (4.0 * MY_PI)));
   nbodies = std::max(1, elements->body_count());
   MPI_Allreduce(&rmine, &rmax, 1, MPI_DOUBLE, MPI_MAX, world);
-  // size lists: a pair is listed when within r_i + r_j + skin, so small elements list few neighbours
-  neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_SIZE);
+  // no list from LAMMPS: the pair searches its pinballs alone (a pair within r_i + r_j + skin)
+  lists.invalidate();
   // with pair crushable/sph (hybrid/overlay), particles of one body interact through it alone
   sph_active = force->pair_match("crushable/sph", 1) != nullptr;
 }
@@ -203,6 +202,17 @@ void PairCrushableContact::gather_radii()
   comm->forward_comm(this);
 }
 
+// After LAMMPS reneighboured: the lists of the carriers with a pinball (surface elements and
+// particles, at their positions of this step), each pair within its pinballs' radii and the skin.
+void PairCrushableContact::update_lists()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  list_reach.resize(nall);
+  for (int i = 0; i < nall; ++i)
+    list_reach[i] = (atom->mask[i] & (elements_bit | particles_bit)) && atom->radius[i] > 0.0 ? atom->radius[i] : -1.0;
+  lists.update(lmp, list_reach);
+}
+
 // Contact radii of particles and surface elements: a new one (a new particle, a newly exposed
 // element, or any at the first step) takes its clearance to the pinballs it may touch, of its own
 // body and of the others (half of it to another new one), the others grow by half of their smallest
@@ -214,15 +224,15 @@ void PairCrushableContact::set_contact_radii()
   double **x = atom->x;
   const double fresh = FixCrushableTet::kNewParticle;
   double released = 0.0;
-  for (int ii = 0; ii < list->inum; ++ii) {
-    const int i = list->ilist[ii];
+  for (int ii = 0; ii < lists.inum(); ++ii) {
+    const int i = lists.atom(ii);
     const bool particle_i = atom->mask[i] & particles_bit;
     if (!particle_i && !(atom->mask[i] & surface_bit)) continue;
     const bool new_i = radius[i] == fresh;
     double r = atom->radius[i], gap = std::numeric_limits<double>::infinity();
-    const int *jlist = list->firstneigh[i];
-    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
-      const int j = jlist[jj] & NEIGHMASK;
+    const int *jlist = lists.neighbours(ii);
+    for (int jj = 0; jj < lists.count(ii); ++jj) {
+      const int j = jlist[jj];
       const bool particle_j = atom->mask[j] & particles_bit;
       if (!particle_j && !(atom->mask[j] & surface_bit)) continue;    // j has no pinball
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
@@ -275,6 +285,7 @@ void PairCrushableContact::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   missing_node = 0;
   gather_radii();
+  update_lists();
   if (update->setupflag == 0) {    // the radii change over steps, not at the set-up of a run
     set_contact_radii();
     gather_radii();
@@ -283,14 +294,13 @@ void PairCrushableContact::compute(int eflag, int vflag)
   double **x = atom->x, **v = atom->v;
   const double skin = neighbor->skin;
   double dt_min = std::numeric_limits<double>::infinity(), overlap = 0.0, potential = 0.0;
-  for (int ii = 0; ii < list->inum; ++ii) {
-    const int i = list->ilist[ii];
-    if (!(atom->mask[i] & (elements_bit | particles_bit))) continue;
+  for (int ii = 0; ii < lists.inum(); ++ii) {
+    const int i = lists.atom(ii);
     const int itype = atom->type[i];
-    const int *jlist = list->firstneigh[i];
+    const int *jlist = lists.neighbours(ii);
     double fi[3] = {0.0, 0.0, 0.0};
-    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
-      const int j = jlist[jj] & NEIGHMASK;
+    for (int jj = 0; jj < lists.count(ii); ++jj) {
+      const int j = jlist[jj];
       if (!in_contact_set(i, j)) continue;
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
@@ -365,5 +375,5 @@ void PairCrushableContact::unpack_forward_comm(int n, int first, double *buf)
 
 double PairCrushableContact::memory_usage()
 {
-  return static_cast<double>(radius.capacity()) * sizeof(double);
+  return static_cast<double>(radius.capacity() + list_reach.capacity()) * sizeof(double) + lists.memory_usage();
 }

@@ -11,6 +11,7 @@ PairStyle(crushable/contact,PairCrushableContact);
 #ifndef LMP_PAIR_CRUSHABLE_CONTACT_H
 #define LMP_PAIR_CRUSHABLE_CONTACT_H
 
+#include "crushable_neighbour_lists.h"
 #include "pair.h"
 
 #include <string>
@@ -43,6 +44,8 @@ class PairCrushableContact : public Pair {
   int nodes_index;                 // custom array i2_crushable_nodes
   int elements_bit, particles_bit, surface_bit;
   int missing_node;                // tag of a node add_force did not find (0: none)
+  CrushableNeighbourLists lists;   // of the carriers with a pinball
+  std::vector<double> list_reach;  // their pinball radii (-1: none), for the lists
 
   void allocate();
   int nbodies;                     // bodies of crushable/read_mesh (= the node types)
@@ -52,6 +55,7 @@ class PairCrushableContact : public Pair {
   double energy(int i, int j, double delta) const;
   bool in_contact_set(int i, int j) const;
   void gather_radii();
+  void update_lists();
   void set_contact_radii();
   void add_force(int i, const double *fi);
 };

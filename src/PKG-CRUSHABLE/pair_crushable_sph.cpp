@@ -34,7 +34,6 @@
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
-#include "neigh_list.h"
 #include "neighbor.h"
 #include "update.h"
 
@@ -60,7 +59,7 @@ PairCrushableSph::PairCrushableSph(LAMMPS *lmp) :
   restartinfo = 0;
   comm_forward = kData;
   no_virial_fdotr_compute = 1;
-  finitecutflag = 1;    // 'neighbor multi' with 'neigh_modify collection/interval' sorts by radius
+  finitecutflag = 1;    // inputs may still say 'neighbor multi' with 'collection/interval'
 }
 
 PairCrushableSph::~PairCrushableSph()
@@ -140,8 +139,8 @@ void PairCrushableSph::init_style()
   double vmax = 0.0;
   MPI_Allreduce(&vmine, &vmax, 1, MPI_DOUBLE, MPI_MAX, world);
   hmax = eta * std::cbrt(vmax);
-  // occasional: built (after each reneighbouring) only once there are particles
-  neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
+  // no list from LAMMPS: the pair searches the particles alone, once there are any
+  lists.invalidate();
 }
 
 // particles of body b have atom type 2 nbodies + b + 1 (crushable/read_mesh)
@@ -192,13 +191,15 @@ void PairCrushableSph::compute(int eflag, int vflag)
     elements->report_particle_time_step(std::numeric_limits<double>::infinity());
     return;
   }
-  neighbor->build_one(list);    // a no-op unless atoms were reneighboured since the last build
   const int nall = atom->nlocal + atom->nghost;
+  // after a reneighbouring: the particles' lists, a pair within h_i + h_j (= 2 h_ij) and the skin;
+  // h = eta V_0^(1/3) from the particle's radius (3 V_0 / 4 pi)^(1/3), known on the ghosts too
+  reach.resize(nall);
+  for (int i = 0; i < nall; ++i)
+    reach[i] = (atom->mask[i] & particles_bit) ? eta * kVolumeOfRadius * atom->radius[i] : -1.0;
+  lists.update(lmp, reach);
   data.assign(static_cast<std::size_t>(kData) * nall, 0.0);
-  for (int ii = 0; ii < list->inum; ++ii) {
-    const int i = list->ilist[ii];
-    if (atom->mask[i] & particles_bit) fill(i);
-  }
+  for (int ii = 0; ii < lists.inum(); ++ii) fill(lists.atom(ii));
   comm_size = kData;
   comm->forward_comm(this);
 
@@ -206,14 +207,13 @@ void PairCrushableSph::compute(int eflag, int vflag)
   // 1. velocity gradient and material update of the local particles; at the set-up of a run
   // (update->setupflag) only the forces of the stored stresses, as fix crushable/tet does
   const bool advance = update->setupflag == 0;
-  for (int ii = 0; ii < list->inum && advance; ++ii) {
-    const int i = list->ilist[ii];
-    if (!(atom->mask[i] & particles_bit)) continue;
+  for (int ii = 0; ii < lists.inum() && advance; ++ii) {
+    const int i = lists.atom(ii);
     Mat3 A = Mat3::Zero(), K = Mat3::Zero();
     int count = 0;
-    const int *jlist = list->firstneigh[i];
-    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
-      const int j = jlist[jj] & NEIGHMASK;
+    const int *jlist = lists.neighbours(ii);
+    for (int jj = 0; jj < lists.count(ii); ++jj) {
+      const int j = jlist[jj];
       Vec3 xij, grad;
       if (!kernel_gradient(i, j, xij, grad)) continue;
       const double Vj = data[kData * j + 6];
@@ -230,16 +230,15 @@ void PairCrushableSph::compute(int eflag, int vflag)
   // 2. forces, artificial viscosity, stable step
   double dissipated = 0.0, dt_min = std::numeric_limits<double>::infinity();
   const double dt = update->dt;
-  for (int ii = 0; ii < list->inum; ++ii) {
-    const int i = list->ilist[ii];
-    if (!(atom->mask[i] & particles_bit)) continue;
+  for (int ii = 0; ii < lists.inum(); ++ii) {
+    const int i = lists.atom(ii);
     const double *di = &data[kData * i];
     const Mat3 si = crushable::from_voigt(di);
     Vec3 fi = Vec3::Zero();
     double vmax = 0.0;
-    const int *jlist = list->firstneigh[i];
-    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
-      const int j = jlist[jj] & NEIGHMASK;
+    const int *jlist = lists.neighbours(ii);
+    for (int jj = 0; jj < lists.count(ii); ++jj) {
+      const int j = jlist[jj];
       Vec3 xij, grad;
       if (!kernel_gradient(i, j, xij, grad)) continue;
       const double *dj = &data[kData * j];
@@ -283,5 +282,5 @@ void PairCrushableSph::unpack_forward_comm(int n, int first, double *buf)
 
 double PairCrushableSph::memory_usage()
 {
-  return static_cast<double>(data.capacity()) * sizeof(double);
+  return static_cast<double>(data.capacity() + reach.capacity()) * sizeof(double) + lists.memory_usage();
 }

@@ -11,6 +11,7 @@ PairStyle(crushable/sph,PairCrushableSph);
 #ifndef LMP_PAIR_CRUSHABLE_SPH_H
 #define LMP_PAIR_CRUSHABLE_SPH_H
 
+#include "crushable_neighbour_lists.h"
 #include "pair.h"
 
 #include <Eigen/Core>
@@ -49,6 +50,8 @@ class PairCrushableSph : public Pair {
   std::vector<double> data;
   static constexpr int kData = 10;
   int comm_size;               // values the next forward communication carries
+  CrushableNeighbourLists lists;    // of the particles
+  std::vector<double> reach;   // their smoothing lengths h (-1: not a particle), for the lists
 
   void allocate();
   bool interact(int i, int j) const;

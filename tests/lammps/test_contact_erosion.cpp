@@ -224,8 +224,7 @@ TEST_F(ContactErosion, ProjectileThroughThinConcretePlate)
   command("pair_style hybrid/overlay crushable/contact tet crushable/sph tet");
   command("pair_coeff * * crushable/contact 40e9");
   command("pair_coeff * * crushable/sph");
-  command("neighbor 0.0002 multi");
-  command("neigh_modify collection/interval 3 0.0006 0.0012 0.01");
+  command("neighbor 0.0002 bin");
   command("fix nve crushable_nodes nve");
   command("fix pnve crushable_particles nve");
   command("velocity ball set 1000 0 0");

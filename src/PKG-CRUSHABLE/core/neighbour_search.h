@@ -1,0 +1,34 @@
+// Neighbour lists of points of very different reach (pinballs of 0.3 mm beside 3 mm, smoothed
+// particles), over only the points that interact: j is a neighbour of i when
+//     |x_i - x_j| <= r_i + r_j + skin.
+// LAMMPS's binned lists scan every atom of the neighbourhood, and in a graded mesh almost all of
+// them (nodes, interior elements) carry no pinball; on the 99k-element perforation mesh one build
+// cost 2 s. Here the points are split into levels of reach (each a factor of two below the one
+// above), each level hashed into cells of 2 r_max + skin, and every pair is found once, from its
+// point of larger reach, so small points never scan the wide stencils large ones need. No LAMMPS.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace crushable {
+
+class NeighbourSearch {
+ public:
+  // Lists for the owned points (owned[p] != 0); their neighbours may be owned or not (ghosts).
+  // reach[p] >= 0; skin >= 0. Every pair within range is listed on each owned side.
+  void build(const std::vector<Eigen::Vector3d> &x, const std::vector<double> &reach,
+             const std::vector<char> &owned, double skin);
+  int count(int p) const { return offsets[p + 1] - offsets[p]; }
+  const int *neighbours(int p) const { return neighbour.data() + offsets[p]; }
+  std::size_t pairs() const { return neighbour.size(); }
+  std::size_t memory_bytes() const;
+
+ private:
+  std::vector<int> offsets;      // CSR over all points (not-owned points have none)
+  std::vector<int> neighbour;
+  std::vector<std::pair<int, int>> found;    // scratch: each pair once, (larger reach, other)
+};
+
+}    // namespace crushable

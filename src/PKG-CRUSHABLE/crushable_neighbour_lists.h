@@ -1,0 +1,43 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   crushable: full neighbour lists of the pairs over only the atoms that interact (surface elements
+   and particles for contact, particles for SPH), by core/neighbour_search.h; rebuilt after every
+   reneighbouring of LAMMPS (neighbor->ncalls), so ghosts and indices are always this build's.
+   The pairs request no list from LAMMPS: its binned lists scan every node and interior element
+   in each stencil, which on the 99k-element perforation mesh cost 2 s per build.
+------------------------------------------------------------------------- */
+#ifndef LMP_CRUSHABLE_NEIGHBOUR_LISTS_H
+#define LMP_CRUSHABLE_NEIGHBOUR_LISTS_H
+
+#include "core/neighbour_search.h"
+
+#include "lmptype.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+class LAMMPS;
+
+class CrushableNeighbourLists {
+ public:
+  // When LAMMPS has reneighboured since the last call: lists of the local atoms i with reach[i] >= 0
+  // (others: reach < 0, left out) over local and ghost atoms j of reach[j] >= 0, j listed when
+  // |x_i - x_j| <= reach_i + reach_j + skin (neighbor->skin). reach has nlocal + nghost entries.
+  void update(LAMMPS *lmp, const std::vector<double> &reach);
+  void invalidate() { built_at = -1; }
+  // the local atoms with a list, and each one's neighbours as atom indices
+  int inum() const { return static_cast<int>(ilist.size()); }
+  int atom(int ii) const { return ilist[ii]; }
+  int count(int ii) const { return search.count(ii); }
+  const int *neighbours(int ii) const { return jatoms.data() + offsets[ii]; }
+  double memory_usage() const;
+
+ private:
+  bigint built_at = -1;              // neighbor->ncalls of the last build
+  std::vector<int> ilist, atoms;     // local atoms with lists; all atoms searched (locals first)
+  std::vector<int> offsets, jatoms;  // neighbours as atom indices, CSR over ilist
+  crushable::NeighbourSearch search;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

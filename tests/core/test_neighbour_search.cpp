@@ -1,0 +1,110 @@
+// The neighbour search of the contact and SPH pairs (core/neighbour_search.h) against a search of
+// all pairs: the same neighbours, for graded reaches, zero reaches, ghosts and far-flung points.
+#include "core/neighbour_search.h"
+
+#include "gtest/gtest.h"
+
+#include <algorithm>
+#include <random>
+#include <set>
+#include <vector>
+
+using Vec3 = Eigen::Vector3d;
+
+namespace {
+
+struct Cloud {
+  std::vector<Vec3> x;
+  std::vector<double> reach;
+  std::vector<char> owned;
+};
+
+// neighbours of every owned point by testing all pairs
+std::vector<std::set<int>> all_pairs(const Cloud &c, double skin)
+{
+  std::vector<std::set<int>> lists(c.x.size());
+  for (std::size_t p = 0; p < c.x.size(); ++p)
+    for (std::size_t q = 0; q < c.x.size(); ++q) {
+      const double cut = c.reach[p] + c.reach[q] + skin;
+      if (p != q && c.owned[p] && (c.x[p] - c.x[q]).squaredNorm() <= cut * cut) lists[p].insert(static_cast<int>(q));
+    }
+  return lists;
+}
+
+void expect_same_lists(const Cloud &c, double skin)
+{
+  crushable::NeighbourSearch search;
+  search.build(c.x, c.reach, c.owned, skin);
+  const auto expected = all_pairs(c, skin);
+  std::size_t total = 0;
+  for (std::size_t p = 0; p < c.x.size(); ++p) {
+    const int *list = search.neighbours(static_cast<int>(p));
+    std::vector<int> got(list, list + search.count(static_cast<int>(p)));
+    std::sort(got.begin(), got.end());
+    EXPECT_EQ(std::adjacent_find(got.begin(), got.end()), got.end()) << "point " << p << " lists a neighbour twice";
+    EXPECT_EQ(std::set<int>(got.begin(), got.end()), expected[p]) << "point " << p;
+    total += expected[p].size();
+  }
+  EXPECT_EQ(search.pairs(), total);
+  EXPECT_GT(total, 0u);    // the cloud is dense enough to have pairs at all
+}
+
+}    // namespace
+
+// A graded cloud as in the perforation mesh: many small reaches (0.3 mm) packed near an axis, few
+// large ones (up to 3 mm) around them, one in ten with no pinball at all, a quarter of them ghosts.
+TEST(NeighbourSearch, GradedReachesMatchAllPairs)
+{
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Cloud c;
+  for (int p = 0; p < 3000; ++p) {
+    const double radial = 0.05 * u(rng) * u(rng);    // denser near the axis
+    c.x.emplace_back(0.025 * u(rng), radial * (2.0 * u(rng) - 1.0), radial * (2.0 * u(rng) - 1.0));
+    const double r = 3e-4 * (1.0 + 9.0 * radial / 0.05 * u(rng));
+    c.reach.push_back(u(rng) < 0.1 ? 0.0 : r);
+    c.owned.push_back(u(rng) < 0.75);
+  }
+  expect_same_lists(c, 5e-4);
+  expect_same_lists(c, 0.0);
+}
+
+// Reaches spanning more than the levels (1e-9 to 1e-2 m) and particles flown metres and kilometres apart, which
+// the search must hash rather than bin densely.
+TEST(NeighbourSearch, ExtremeRatiosAndFarPointsMatchAllPairs)
+{
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Cloud c;
+  for (int p = 0; p < 1500; ++p) {
+    const bool far = p % 50 == 0;
+    const double s = far ? 20.0 : 0.02;
+    c.x.emplace_back(s * u(rng), s * u(rng), s * u(rng));
+    c.reach.push_back(std::pow(10.0, -9.0 + 7.0 * u(rng)));
+    c.owned.push_back(p % 3 != 0);
+  }
+  // a tight pair far out, so the hashed case has pairs too
+  c.x.emplace_back(3e4, 3e4, 3e4);
+  c.x.emplace_back(3e4, 3e4, 3e4 + 0.001);
+  for (int k = 0; k < 2; ++k) {
+    c.reach.push_back(1e-3);
+    c.owned.push_back(1);
+  }
+  expect_same_lists(c, 1e-4);
+}
+
+// Coincident points (reach zero, skin zero) are neighbours: the distance 0 is within 0 + 0 + 0.
+TEST(NeighbourSearch, CoincidentPointsAndBadInput)
+{
+  Cloud c;
+  c.x = {Vec3(0, 0, 0), Vec3(0, 0, 0), Vec3(1, 0, 0)};
+  c.reach = {0.0, 0.0, 0.0};
+  c.owned = {1, 1, 1};
+  expect_same_lists(c, 0.0);
+  crushable::NeighbourSearch search;
+  c.reach[1] = -1.0;
+  EXPECT_THROW(search.build(c.x, c.reach, c.owned, 0.0), std::invalid_argument);
+  c.reach[1] = 0.0;
+  c.x[2] = Vec3(std::nan(""), 0, 0);
+  EXPECT_THROW(search.build(c.x, c.reach, c.owned, 0.0), std::invalid_argument);
+}
