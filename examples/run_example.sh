@@ -3,7 +3,8 @@
 # the paper's Sec. 5.1, written by gmsh and read into LAMMPS; (2) spall of a SAC-7 bar, the most
 # complete dynamic example so far (elements, concrete model, tensile failure, energy balance); (3) a
 # tungsten sphere through a thin concrete plate (contact, erosion, particles); (4) the paper's
-# perforation run on the small mesh (examples/perforation/in.perforation, Table 3).
+# perforation run on the small mesh (examples/perforation/in.perforation, Table 3); (5) the paper's
+# impact crushing on the small mesh (examples/crushing/in.crushing, Fig. 13).
 # Output goes to ${CRUSHABLE_OUTPUT:-build/examples}.
 set -euo pipefail
 lmp=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
@@ -21,4 +22,8 @@ gmsh -3 "$here/thin_plate/thin_plate.geo" -o thin_plate.msh -v 2 >> gmsh.log 2>&
 gmsh -3 "$here/perforation/perforation.geo" -o perforation_small.msh -v 2 >> gmsh.log 2>&1 || { cat gmsh.log; exit 1; }
 "$lmp" -in "$here/perforation/in.perforation" -var mesh perforation_small.msh -log log.perforation_small \
   | grep -E "^(perforation|Table|fragments|conservation|Fig|.*CHECK FAILED)"
+# the paper's impact crushing (Sec. 5.2) on the small mesh, to 5 ms: Fig. 13's sieve classes
+gmsh -3 "$here/crushing/crushing.geo" -o crushing_small.msh -v 2 >> gmsh.log 2>&1 || { cat gmsh.log; exit 1; }
+"$lmp" -in "$here/crushing/in.crushing" -var mesh crushing_small.msh -log log.crushing_small \
+  | grep -E "^(crushing|whole|conservation|Fig|.*CHECK FAILED)"
 echo "[crushable] example output in $out"

@@ -134,6 +134,11 @@ crushable_example(thin_plate thin_plate/thin_plate.geo thin_plate/in.thin_plate 
 crushable_example(perforation perforation/perforation.geo perforation/in.perforation perforation_run.msh
   "Table 3: V_R [0-9.]+ m/s.*energetic mass fractions in the bins: by mass 1.0000, by speed 1.0000"
   -var t_end 45 -var tag ci)
+# the paper's impact crushing (Sec. 5.2) on the small mesh to 1 ms: the sphere slows down, mass and
+# x-momentum are conserved, the energy balance holds within 1% (in.crushing); 5 ms is the example
+crushable_example(crushing crushing/crushing.geo crushing/in.crushing crushing_run.msh
+  "crushing ci at [0-9]+ us: .*sphere at [-0-9.]+ m/s.*Fig. 13 mass 2.0e-02 - 1.3e\\+00 kg: [0-9.]+"
+  -var t_end 1000 -var tag ci)
 
 # ---- the material figures (doc/materials.md): the script runs, and compaction dissipates (27) ----
 add_test(NAME material_figures

@@ -2,7 +2,8 @@
 // normal to a 4340 steel plate 100 x 750 x 750 mm. Quarter model: the planes y = 0 and z = 0 are
 // symmetry planes; the sphere moves along +x and touches the plate's face x = 0 after `gap`.
 // The plate is graded from h_plate under the impact to h_edge at its edges.
-// Sizes from the command line (examples/crushing/make_meshes.sh writes the three meshes):
+// Sizes from the command line (make_meshes.sh writes the three meshes: h_sphere 12, 4.3, 3.2 mm
+// give about 3.1k, 36k and 80k tetrahedra):
 //   small (default), coarse and fine: -setnumber h_sphere ... -setnumber h_plate ...
 SetFactory("OpenCASCADE");
 

@@ -10,6 +10,9 @@
      pieces yes|no          also count the intact pieces: connected groups of the group's
                             unconverted elements, linked through shared faces of two elements that
                             have not failed (paper Sec. 5.2, Fig. 13); default no
+     mirror group-ID        (repeatable, with pieces) the nodes of a symmetry plane of the model: a
+                            piece with a node on k such planes joins its mirror images, and is
+                            binned at 2^k times its mass here (its weight stays its mass)
 
    The cloud is the particles of the group (fix crushable/tet fix-ID); the group's elements and
    particles also give the mass loss. Global vector (6): 1 mass loss M_L = integral of rho D dV
@@ -40,9 +43,10 @@
 #include "modify.h"
 #include "update.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
-#include <array>
 #include <limits>
 #include <map>
 
@@ -74,6 +78,13 @@ ComputeCrushableFragments::ComputeCrushableFragments(LAMMPS *lmp, int narg, char
     } else if (key == "pieces" && iarg + 1 < narg) {
       pieces = utils::logical(FLERR, arg[iarg + 1], false, lmp) != 0;
       iarg += 2;
+    } else if (key == "mirror" && iarg + 1 < narg) {
+      const int g = group->find(arg[iarg + 1]);
+      if (g < 0) error->all(FLERR, "compute crushable/fragments: mirror group {} does not exist", arg[iarg + 1]);
+      if (mirror_bits.size() == kMaxMirrors)
+        error->all(FLERR, "compute crushable/fragments: at most {} mirror planes", kMaxMirrors);
+      mirror_bits.push_back(group->bitmask[g]);
+      iarg += 2;
     } else if (key == "sieve") {
       by_speed = false;
       edges = {0.0, 5.2e-6, 4.0e-5, 2.5e-3, 0.02, 1.3};
@@ -88,9 +99,11 @@ ComputeCrushableFragments::ComputeCrushableFragments(LAMMPS *lmp, int narg, char
       if (edges.front() < 0.0) error->all(FLERR, "compute crushable/fragments: bin edges must be >= 0");
     } else {
       error->all(FLERR, "compute crushable/fragments: unknown or incomplete keyword '{}'; expected mass, "
-                        "speed, sieve, 'bins e0 e1 ...', 'nominal b' or 'pieces yes|no'", key);
+                        "speed, sieve, 'bins e0 e1 ...', 'nominal b', 'pieces yes|no' or 'mirror group-ID'", key);
     }
   }
+  if (!mirror_bits.empty() && !pieces)
+    error->all(FLERR, "compute crushable/fragments: mirror applies to intact pieces; add 'pieces yes'");
   if (edges.empty()) {
     if (by_speed)
       for (int k = 0; k <= 15; ++k) edges.push_back(100.0 * k);
@@ -162,7 +175,8 @@ void ComputeCrushableFragments::totals(double *out)
       crushable::CloudParticle p;
       p.mass = q.mass;
       p.speed = q.speed;
-      cloud.push_back(p);    // b = 0: one fragment of its own mass
+      p.mirror = q.mirror;
+      cloud.push_back(p);    // b = 0: one fragment of its own mass (times its mirror images)
     }
   }
   double local_mass = 0.0;
@@ -250,8 +264,9 @@ std::vector<ComputeCrushableFragments::Piece> ComputeCrushableFragments::find_pi
     if (!any) break;
     comm->forward_comm(this);
   }
-  // per label: mass and momentum, gathered on every rank
-  std::map<double, std::array<double, 4>> mine;
+  // per label: mass, momentum and whether it has a node on each mirror plane, gathered on every rank
+  constexpr int kValues = 4 + kMaxMirrors, kStride = 1 + kValues;
+  std::map<double, std::array<double, kValues>> mine;
   double **v = atom->v;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!is_element(i)) continue;
@@ -259,6 +274,11 @@ std::vector<ComputeCrushableFragments::Piece> ComputeCrushableFragments::find_pi
     auto &q = mine[label[i]];
     q[0] += m;
     for (int d = 0; d < 3; ++d) q[1 + d] += m * v[i][d];
+    for (std::size_t g = 0; g < mirror_bits.size(); ++g)
+      for (int k = 0; k < 4; ++k) {
+        const int n = atom->map(atom->iarray[conn.nodes][i][k]);    // nodes are local or ghosts (comm cutoff)
+        if (n >= 0 && (atom->mask[n] & mirror_bits[g])) q[4 + g] = 1.0;
+      }
   }
   std::vector<double> flat;
   for (const auto &e : mine) {
@@ -275,16 +295,19 @@ std::vector<ComputeCrushableFragments::Piece> ComputeCrushableFragments::find_pi
   }
   std::vector<double> all(total);
   MPI_Allgatherv(flat.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, world);
-  std::map<double, std::array<double, 4>> merged;
-  for (int k = 0; k + 5 <= total; k += 5) {
+  std::map<double, std::array<double, kValues>> merged;
+  for (int k = 0; k + kStride <= total; k += kStride) {
     auto &q = merged[all[k]];
     for (int c = 0; c < 4; ++c) q[c] += all[k + 1 + c];
+    for (int c = 4; c < kValues; ++c) q[c] = std::max(q[c], all[k + 1 + c]);
   }
   std::vector<Piece> out;
   for (const auto &e : merged) {
     const auto &q = e.second;
     const double speed = std::sqrt(q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) / q[0];
-    out.push_back({q[0], speed});
+    double mirror = 1.0;
+    for (int c = 4; c < kValues; ++c) mirror *= q[c] > 0.5 ? 2.0 : 1.0;
+    out.push_back({q[0], speed, mirror});
   }
   return out;
 }

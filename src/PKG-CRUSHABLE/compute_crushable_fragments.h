@@ -40,8 +40,10 @@ class ComputeCrushableFragments : public Compute {
   bool pieces;
   std::vector<double> label, broken;    // per local+ghost carrier: piece label (lowest tag), failed
   int comm_values;                      // what the forward communication carries: 1 label, 2 both
+  std::vector<int> mirror_bits;         // group bits of the symmetry planes' nodes (keyword mirror)
+  static constexpr std::size_t kMaxMirrors = 3;
   struct Piece {
-    double mass, speed;
+    double mass, speed, mirror;    // mirror: 2^(planes it touches)
   };
   std::vector<Piece> find_pieces();
 };

@@ -74,6 +74,12 @@ TEST(Fragments, EnergeticBinsConserveTheCloudsMass)
   EXPECT_NEAR(crushable::fragment_count(cloud[0]), 1e-4 / (2440.0 * 8e-9), 1e-9);
   EXPECT_EQ(crushable::fragment_mass(cloud[2]), 3e-4);
   EXPECT_EQ(crushable::fragment_count(cloud[3]), 1.0);
+  // a piece on two symmetry planes of a quarter model: a quarter of one fragment of 4 x 3e-4 kg
+  CloudParticle quarter = cloud[2];
+  quarter.mirror = 4.0;
+  EXPECT_EQ(crushable::fragment_mass(quarter), 1.2e-3);
+  EXPECT_EQ(crushable::fragment_count(quarter), 0.25);
+  EXPECT_NEAR(crushable::energetic_mass_fractions({quarter}, {1e-3, 2e-3})[0], 1.0, 1e-15);
   const std::vector<double> decades = {1e-8, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3};
   const auto fm = crushable::energetic_mass_fractions(cloud, decades);
   EXPECT_NEAR(fm[1], 0.2, 1e-15);    // 3.05e-7 kg fragments

@@ -163,6 +163,38 @@ TEST_F(Fragments, IntactPiecesAreConnectedElements)
   EXPECT_NEAR(sum, 1.0, 1e-12);
 }
 
+TEST_F(Fragments, PiecesOnSymmetryPlanesJoinTheirMirrorImages)
+{
+  // the box as a model cut by the planes x = 0 and x = 0.02: its one intact piece of mass m is, in
+  // the whole body, a piece of 2 m with one mirror plane and of 4 m with two
+  command("units si");
+  command("atom_style sphere");
+  command("atom_modify map array");
+  command("boundary s s s");
+  command("newton on");
+  command("comm_modify vel yes cutoff 0.01");
+  command("crushable/read_mesh " CRUSHABLE_TEST_BINARY_DATA "/box.msh");
+  command("fix tet crushable_elements crushable/tet material block " + kSAC7);
+  command("compute plain all crushable/fragments tet pieces yes bins 0 1 2 3 4 5");
+  command("run 0 post no");
+  const double m = equal_variable("c_plain[8]");
+  ASSERT_GT(m, 0.0);
+  const std::string bins = " bins 0 " + std::to_string(1.5 * m) + " " + std::to_string(3.0 * m) + " " + std::to_string(5.0 * m);
+  command("compute none all crushable/fragments tet pieces yes" + bins);
+  command("compute one all crushable/fragments tet pieces yes mirror xmin" + bins);
+  command("compute two all crushable/fragments tet pieces yes mirror xmin mirror xmax" + bins);
+  command("run 0 post no");
+  for (const char *c : {"none", "one", "two"}) {
+    EXPECT_EQ(equal_variable(std::string("c_") + c + "[7]"), 1.0) << c;    // still one piece here
+    EXPECT_NEAR(equal_variable(std::string("c_") + c + "[8]"), m, 1e-12 * m) << c;
+  }
+  EXPECT_NEAR(equal_variable("c_none[1][3]"), 1.0, 1e-12);    // at m
+  EXPECT_NEAR(equal_variable("c_one[2][3]"), 1.0, 1e-12);     // at 2 m
+  EXPECT_NEAR(equal_variable("c_two[3][3]"), 1.0, 1e-12);     // at 4 m
+  expect_error("compute bad all crushable/fragments tet mirror xmin", "mirror applies to intact pieces");
+  expect_error("compute bad all crushable/fragments tet pieces yes mirror nowhere", "mirror group nowhere does not exist");
+}
+
 TEST_F(Fragments, FailedElementsArePiecesOfTheirOwn)
 {
   // the exploding cube without erosion: one piece at first; every element fails in tension and is

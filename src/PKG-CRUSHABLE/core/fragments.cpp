@@ -26,7 +26,7 @@ double cloud_mass(const std::vector<CloudParticle> &cloud)
 
 double fragment_mass(const CloudParticle &p)
 {
-  if (!(p.fragment_size > 0.0)) return p.mass;
+  if (!(p.fragment_size > 0.0)) return p.mass * p.mirror;
   return std::min(p.mass, p.density * p.fragment_size * p.fragment_size * p.fragment_size);
 }
 

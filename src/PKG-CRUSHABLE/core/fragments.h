@@ -15,10 +15,14 @@ struct CloudParticle {
   double speed = 0.0;
   double fragment_size = 0.0;
   double density = 0.0;
+  // a piece (b = 0) of a model cut by symmetry planes: its mass in the whole body over its mass
+  // here (2^k for a piece on k planes, whose mirror images join it)
+  double mirror = 1.0;
 };
 
 // Energetic theory (Sec. 3.1, N4): each fragment of a particle has mass rho_0 b^3, at most the
-// particle's own; a particle that never fragmented (b = 0) is one fragment of its own mass.
+// particle's own; a particle that never fragmented (b = 0) is one fragment of its own mass (times
+// mirror: the modelled part then holds 1/mirror of that fragment).
 double fragment_mass(const CloudParticle &p);
 double fragment_count(const CloudParticle &p);    // mass / fragment_mass
 
