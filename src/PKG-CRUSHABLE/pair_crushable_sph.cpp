@@ -184,6 +184,24 @@ void PairCrushableSph::fill(int i)
   d[9] = eta * std::cbrt(elements->reference_volume(i));
 }
 
+// This step's interacting pairs of each local particle, with x_i - x_j and grad_i W_ij: positions
+// and smoothing lengths do not change within the step, so both passes of compute() use them.
+void PairCrushableSph::find_near()
+{
+  near.clear();
+  near_start.assign(lists.inum() + 1, 0);
+  for (int ii = 0; ii < lists.inum(); ++ii) {
+    const int i = lists.atom(ii);
+    const int *jlist = lists.neighbours(ii);
+    for (int jj = 0; jj < lists.count(ii); ++jj) {
+      Near n;
+      n.j = jlist[jj];
+      if (kernel_gradient(i, n.j, n.xij, n.grad)) near.push_back(n);
+    }
+    near_start[ii + 1] = static_cast<int>(near.size());
+  }
+}
+
 void PairCrushableSph::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
@@ -203,6 +221,7 @@ void PairCrushableSph::compute(int eflag, int vflag)
   comm_size = kData;
   comm->forward_comm(this);
 
+  find_near();
   double **v = atom->v, **f = atom->f;
   // 1. velocity gradient and material update of the local particles; at the set-up of a run
   // (update->setupflag) only the forces of the stored stresses, as fix crushable/tet does
@@ -211,11 +230,9 @@ void PairCrushableSph::compute(int eflag, int vflag)
     const int i = lists.atom(ii);
     Mat3 A = Mat3::Zero(), K = Mat3::Zero();
     int count = 0;
-    const int *jlist = lists.neighbours(ii);
-    for (int jj = 0; jj < lists.count(ii); ++jj) {
-      const int j = jlist[jj];
-      Vec3 xij, grad;
-      if (!kernel_gradient(i, j, xij, grad)) continue;
+    for (int k = near_start[ii]; k < near_start[ii + 1]; ++k) {
+      const int j = near[k].j;
+      const Vec3 &xij = near[k].xij, &grad = near[k].grad;
       const double Vj = data[kData * j + 6];
       const Vec3 vji(v[j][0] - v[i][0], v[j][1] - v[i][1], v[j][2] - v[i][2]);
       A += Vj * vji * grad.transpose();
@@ -236,11 +253,9 @@ void PairCrushableSph::compute(int eflag, int vflag)
     const Mat3 si = crushable::from_voigt(di);
     Vec3 fi = Vec3::Zero();
     double vmax = 0.0;
-    const int *jlist = lists.neighbours(ii);
-    for (int jj = 0; jj < lists.count(ii); ++jj) {
-      const int j = jlist[jj];
-      Vec3 xij, grad;
-      if (!kernel_gradient(i, j, xij, grad)) continue;
+    for (int k = near_start[ii]; k < near_start[ii + 1]; ++k) {
+      const int j = near[k].j;
+      const Vec3 &xij = near[k].xij, &grad = near[k].grad;
       const double *dj = &data[kData * j];
       const double r = xij.norm(), h = 0.5 * (di[9] + dj[9]);
       const Mat3 sj = crushable::from_voigt(dj);
@@ -282,5 +297,6 @@ void PairCrushableSph::unpack_forward_comm(int n, int first, double *buf)
 
 double PairCrushableSph::memory_usage()
 {
-  return static_cast<double>(data.capacity() + reach.capacity()) * sizeof(double) + lists.memory_usage();
+  return static_cast<double>(data.capacity() + reach.capacity()) * sizeof(double) + lists.memory_usage() +
+         static_cast<double>(near.capacity() * sizeof(Near) + near_start.capacity() * sizeof(int));
 }

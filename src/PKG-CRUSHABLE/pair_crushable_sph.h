@@ -52,11 +52,18 @@ class PairCrushableSph : public Pair {
   int comm_size;               // values the next forward communication carries
   CrushableNeighbourLists lists;    // of the particles
   std::vector<double> reach;   // their smoothing lengths h (-1: not a particle), for the lists
+  struct Near {
+    int j;
+    Eigen::Vector3d xij, grad;    // x_i - x_j, grad_i W_ij
+  };
+  std::vector<Near> near;        // this step's interacting pairs, CSR over the lists' local particles
+  std::vector<int> near_start;
 
   void allocate();
   bool interact(int i, int j) const;
   bool kernel_gradient(int i, int j, Eigen::Vector3d &xij, Eigen::Vector3d &grad) const;
   void fill(int i);
+  void find_near();
 };
 
 }    // namespace LAMMPS_NS
