@@ -170,8 +170,9 @@ bool PairCrushableContact::in_contact_set(int i, int j) const
 }
 
 // radius[] of the local carriers (elements: their pinball; particles: their contact radius), and the
-// elements' centroids of this step's node positions (fix crushable/tet moves its carriers only after
-// the forces), then both on the ghosts by forward communication
+// surface elements' centroids of this step's node positions (fix crushable/tet moves its carriers
+// only after the forces; interior ones have no pinball here), then both on the ghosts by forward
+// communication
 void PairCrushableContact::gather_radii()
 {
   const int nall = atom->nlocal + atom->nghost;
@@ -180,8 +181,8 @@ void PairCrushableContact::gather_radii()
   for (int i = 0; i < atom->nlocal; ++i) {
     if (atom->mask[i] & particles_bit) {
       radius[i] = elements->contact_radius(i);
-    } else if (atom->mask[i] & elements_bit) {
-      radius[i] = (atom->mask[i] & surface_bit) ? elements->contact_radius(i) : 0.0;
+    } else if ((atom->mask[i] & elements_bit) && (atom->mask[i] & surface_bit)) {
+      radius[i] = elements->contact_radius(i);
       const int *tags = atom->iarray[nodes_index][i];
       double c[3] = {0.0, 0.0, 0.0};
       bool found = true;
