@@ -35,7 +35,8 @@ void CrushableNeighbourLists::update(LAMMPS *lmp, const std::vector<double> &rea
   try {
     search.build(x, r, owned, lmp->neighbor->skin);
   } catch (const std::exception &e) {
-    lmp->error->one(FLERR, "crushable pair styles: {}; an atom's position is not finite (a node or particle blew up: check the time step and the materials)", e.what());
+    lmp->error->one(FLERR, "crushable pair styles: {}; a node or particle blew up: check the time step "
+                           "and the material parameters", e.what());
   }
   // locals come first among the searched points, so point ii is ilist[ii]
   offsets.assign(ilist.size() + 1, 0);

@@ -12,15 +12,15 @@
      particle - particle with pair crushable/sph in hybrid/overlay, particles of one body
                          interact through that alone.
    Only surface elements and particles have a pinball (atom->radius; 0 inside a body, until erosion
-   exposes an element), so the neighbour lists (crushable_neighbour_lists.h) hold only them. Contact acts between
-   contact radii, at most r: a new particle or a newly exposed element starts at its clearance to
-   every sphere it may touch, of its own body and of the others (no overlap, hence no impulse), and
-   each radius grows each step by at most half of its smallest gap, up to r: growing never makes an
-   overlap. The contact energy a converted element held is released and counted by the fix.
-   The force on an element goes in equal quarters to its four nodes (its centroid is their mean).
-   Each rank computes the force on its own carriers only, from a full neighbour list; the other side
-   of a pair computes the exact negative from the same (communicated) positions and radii, so linear
-   momentum is conserved to round-off.
+   exposes an element), so the neighbour lists (crushable_neighbour_lists.h) hold only them. Contact
+   acts between contact radii, at most r: a new particle or a newly exposed element starts at its
+   clearance to every sphere it may touch, of its own body and of the others (no overlap, hence no
+   impulse), and each radius grows each step by at most half of its smallest gap, up to r: growing
+   never makes an overlap. The contact energy a converted element held is released and counted by
+   the fix. The force on an element goes in equal quarters to its four nodes (its centroid is their
+   mean). Each rank computes the force on its own carriers only, from a full neighbour list; the
+   other side of a pair computes the exact negative from the same (communicated) positions and
+   radii, so linear momentum is conserved to round-off.
 ------------------------------------------------------------------------- */
 
 #include "pair_crushable_contact.h"
