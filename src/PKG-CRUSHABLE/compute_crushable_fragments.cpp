@@ -15,7 +15,7 @@
                             binned at 2^k times its mass here (its weight stays its mass)
 
    The cloud is the particles of the group (fix crushable/tet fix-ID); the group's elements and
-   particles also give the mass loss. Global vector (6): 1 mass loss M_L = integral of rho D dV
+   particles also give the mass loss. Global vector (8): 1 mass loss M_L = integral of rho D dV
    (eq. 61) = sum of m D over the group's elements and particles (kg), 2 eroded mass M (kg), 3 v_bar
    of eq. (62), the mass-weighted mean particle speed (m/s), 4 fragments by the energetic theory,
    5 E = 3 M v_bar^2 (eq. 57, J), 6 fragments N = M / (rho_0 b^3) of the statistical theory,
