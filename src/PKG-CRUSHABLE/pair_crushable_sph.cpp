@@ -52,7 +52,7 @@ constexpr double kVolumeOfRadius = 1.6119919540164696;
 }
 
 PairCrushableSph::PairCrushableSph(LAMMPS *lmp) :
-    Pair(lmp), elements(nullptr), eta(1.3), alpha(1.0), beta(2.0), nbodies(1), hmax(0.0),
+    Pair(lmp), elements(nullptr), eta(1.3), alpha(1.0), beta(2.0), correction(true), nbodies(1), hmax(0.0),
     particles_bit(0), comm_size(kData)
 {
   single_enable = 0;
@@ -101,9 +101,12 @@ void PairCrushableSph::settings(int narg, char **arg)
       if (alpha < 0.0 || beta < 0.0)
         error->all(FLERR, "pair_style crushable/sph: viscosity coefficients must be >= 0");
       iarg += 3;
+    } else if (key == "correction" && iarg + 1 < narg) {
+      correction = utils::logical(FLERR, arg[iarg + 1], false, lmp) != 0;
+      iarg += 2;
     } else {
       error->all(FLERR, "pair_style crushable/sph: unknown or incomplete keyword '{}'; expected "
-                        "'eta value' or 'viscosity alpha beta'", key);
+                        "'eta value', 'viscosity alpha beta' or 'correction yes|no'", key);
     }
   }
 }
@@ -239,7 +242,9 @@ void PairCrushableSph::compute(int eflag, int vflag)
       K -= Vj * xij * grad.transpose();
       ++count;
     }
-    elements->update_particle(i, crushable::corrected_velocity_gradient(A, K, count));
+    // the corrected gradient is exact for a linear field; the plain one is the force's conjugate,
+    // so that the forces' work equals the stress power (energy conserved; doc/pair_crushable_sph.rst)
+    elements->update_particle(i, correction ? crushable::corrected_velocity_gradient(A, K, count) : A);
     fill(i);
   }
   if (advance) comm->forward_comm(this);

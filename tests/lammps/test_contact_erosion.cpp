@@ -295,6 +295,50 @@ TEST_F(ContactErosion, ParticlesKeepTheirMaterial)
   EXPECT_NEAR(particles[1], elements[1], 2e-3 * expected);
 }
 
+// The change of the energy balance of a steel cube all of whose elements become particles at the
+// first step, under an affine velocity, over a fixed time from step 10 on, at time-step safety factor
+// safety; correction = the corrected velocity gradient.
+double particle_cube_balance(LAMMPS_NS::LAMMPS *l, bool correction, double safety)
+{
+  auto lines = set_up(kCube, 0.006);
+  for (const std::string &line :
+       {"fix tet crushable_elements crushable/tet material cube " + kSteel + " erosion 1e-12 dt/safety " +
+            std::to_string(safety),
+        std::string("pair_style crushable/sph tet correction ") + (correction ? "yes" : "no"),
+        std::string("pair_coeff * *"), std::string("fix nve crushable_nodes nve"),
+        std::string("fix pnve crushable_particles nve"),
+        std::string("variable vx atom 200.0*(y-0.01)+100.0*(x-0.01)"),
+        std::string("variable vy atom -50.0*(x-0.01)+70.0*(z-0.01)"),
+        std::string("variable vz atom 30.0*(y-0.01)-110.0*(z-0.01)"),
+        std::string("velocity crushable_nodes set v_vx v_vy v_vz"), std::string("timestep 1e-9"),
+        std::string("compute e crushable_nodes crushable/energy tet"), std::string("thermo_style custom step c_e[4]"),
+        std::string("run 10 post no"), std::string("variable b0 equal c_e[4]"), std::string("variable b0 equal ${b0}"),
+        std::string("variable t0 equal time"), std::string("variable t0 equal ${t0}"),
+        std::string("variable tnow equal time"),
+        std::string("fix stop all halt 1 v_tnow > $(v_t0+2e-7) error continue"),
+        std::string("run 100000 post no"), std::string("variable b equal c_e[4]-v_b0")})
+    lines.push_back(line);
+  for (const auto &line : lines) l->input->one(line);
+  return l->input->variable->compute_equal("v_b");
+}
+
+TEST_F(ContactErosion, PlainParticleGradientConservesEnergy)
+{
+  // with the plain SPH gradient the stress power is the forces' work (the two are conjugate); the
+  // corrected gradient, exact for linear fields, gives up that identity, and the balance drifts
+  // (measured: 1.1e-5 against 2.6e-3 over 0.2 us here; 6.3e-4 against 5.1e-3 in 1.4 ms of a
+  // 10k-element crushing run, doc/pair_crushable_sph.rst)
+  std::vector<double> b;
+  for (bool correction : {false, true}) {
+    delete lmp;
+    lmp = new_crushable_lammps(MPI_COMM_WORLD);
+    b.push_back(particle_cube_balance(lmp, correction, 0.5));
+  }
+  std::printf("[ particles] energy balance change over 0.2 us: plain %.2e, corrected %.2e\n", b[0], b[1]);
+  EXPECT_LT(std::fabs(b[0]), 0.1 * std::fabs(b[1]));
+  expect_error("pair_style crushable/sph tet correction maybe", "Expected boolean parameter");
+}
+
 TEST_F(ContactErosion, SetUpErrorsAreNamed)
 {
   run_lines(set_up(kBox, 0.012));
