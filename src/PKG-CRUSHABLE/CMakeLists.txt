@@ -21,6 +21,7 @@ add_library(crushable_core STATIC
   core/tet_adjacency.cpp
   core/tet_element.cpp
   core/tet_geometry.cpp
+  core/tet_surface_distance.cpp
   core/units.cpp
   core/vtu_writer.cpp
 )
