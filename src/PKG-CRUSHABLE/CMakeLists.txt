@@ -21,7 +21,7 @@ add_library(crushable_core STATIC
   core/tet_adjacency.cpp
   core/tet_element.cpp
   core/tet_geometry.cpp
-  core/tet_surface_distance.cpp
+  core/free_surface_distance.cpp
   core/units.cpp
   core/vtu_writer.cpp
 )
@@ -46,6 +46,7 @@ add_library(crushableplugin MODULE
   compute_crushable_fragments_atom.cpp
   crushable_mesh_arrays.cpp
   crushable_neighbour_lists.cpp
+  crushable_surface_lists.cpp
   crushable_read_mesh.cpp
   fix_crushable_fragments_output.cpp
   fix_crushable_tet.cpp

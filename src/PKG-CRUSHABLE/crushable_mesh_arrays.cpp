@@ -18,7 +18,7 @@ Connectivity find_connectivity(LAMMPS *lmp, bool create)
   if (create && !lmp->modify->get_fix_by_id(kArraysFixId))
     lmp->input->one(std::string("fix ") + kArraysFixId +
                     " all property/atom i2_crushable_nodes 4 i_crushable_body d_crushable_vol0"
-                                  " i2_crushable_faces 4");
+                                  " i2_crushable_faces 4 ghost yes");
   Connectivity c;
   int flag = 0, cols = 0;
   c.nodes = lmp->atom->find_custom("crushable_nodes", flag, cols);

@@ -3,7 +3,8 @@
 
    Every tetrahedron is an element-carrier atom at its centroid. Its four node tags, its body index
    and its reference volume are per-atom arrays owned by an internal fix property/atom (so that
-   they migrate with the atom and go to restart files):
+   they migrate with the atom and go to restart files; and to the ghosts, for the contact of a
+   particle with the faces of a ghost element):
      i2_crushable_nodes[4], i_crushable_body, d_crushable_vol0, and
      i2_crushable_faces[4]: the atom ID of the element across the face opposite each node (0: none)
 ------------------------------------------------------------------------- */

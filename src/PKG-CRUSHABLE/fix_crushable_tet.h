@@ -77,6 +77,9 @@ class FixCrushableTet : public Fix {
   // contact energy the conversion releases).
   double &contact_radius(int i) { return state[i][kContactRadius]; }
   double release_radius(int i) const { return state[i][kReleaseRadius]; }
+  // particle i's contact energy on the bodies' surfaces at the last force computation (a
+  // conversion that changes a surface releases it)
+  double &surface_contact_energy(int i) { return state[i][kSurfaceEnergy]; }
   static constexpr double kNewParticle = -1.0e300;
   void report_contact_time_step(double dt) { dt_contact = dt; }
   // largest pinball overlap of the step, delta / min(r_i, r_j), and the contact's potential energy
@@ -117,6 +120,7 @@ class FixCrushableTet : public Fix {
     kContactRadius,    // pair crushable/contact's radius within the body (kNewParticle: not yet set)
     kReleaseRadius,    // that radius of a new particle while it was an element
     kConversionStep,
+    kSurfaceEnergy,    // pair crushable/contact: a particle's contact energy on the bodies' surfaces
     kHeader
   };
 

@@ -1,32 +1,44 @@
 /* ----------------------------------------------------------------------
    crushable: pair crushable/contact fix-ID (see doc/pair_crushable_contact.rst).
 
-   Pinball contact: each element of fix crushable/tet fix-ID is a sphere at its centroid of the
-   radius of its reference volume, r = (3 V_0 / 4 pi)^(1/3), and so is each particle. Two spheres
-   that overlap by delta > 0 repel along the line of their centres with the Hertz force of two
-   spheres, F = 4/3 E* sqrt(R*) delta^(3/2), R* = r_i r_j / (r_i + r_j), E* from pair_coeff: no
-   friction, no damping, potential energy 8/15 E* sqrt(R*) delta^(5/2). Pairs that interact:
-     element - element   only of different bodies (atom types) and both on a surface
-                         (group crushable_surface: a free face, also one exposed by erosion);
-     particle - element  surface elements of every body;
-     particle - particle with pair crushable/sph in hybrid/overlay, particles of one body
-                         interact through that alone.
+   Each particle of fix crushable/tet fix-ID is a sphere of the radius of its reference volume,
+   r = (3 V_0 / 4 pi)^(1/3), and so is each element at its centroid (a pinball). Contacts repel
+   with the Hertz force F = 4/3 E* sqrt(R*) delta^(3/2) at overlap delta > 0, E* from pair_coeff:
+   no friction, no damping, potential energy 8/15 E* sqrt(R*) delta^(5/2). Pairs that interact:
+     element - element   pinballs of different bodies (atom types), both on a surface (group
+                         crushable_surface: a free face, also one exposed by erosion), along the
+                         line of their centres, R* = r_i r_j / (r_i + r_j);
+     particle - body     the particle's sphere against the body's free surface, every body's: the
+                         signed distance s of its centre to the free faces of the body's surface
+                         elements near it (core/free_surface_distance.h; negative once the centre
+                         is inside the body), delta = r - s, R* = r (a sphere on a plane), the
+                         force along the gradient of s and its reaction on the nodes of the face
+                         holding the nearest point, by that point's weights (exact gradient:
+                         momentum and energy conserved).
+                         Pinballs cover only part of a free face, and a particle of small contact
+                         radius slipped between them into the body (doc/pair_crushable_contact.rst);
+     particle - particle pinballs, R* as for elements; with pair crushable/sph in hybrid/overlay,
+                         particles of one body interact through that alone.
    Only surface elements and particles have a pinball (atom->radius; 0 inside a body, until erosion
    exposes an element), so the neighbour lists (crushable_neighbour_lists.h) hold only them. Contact
    acts between contact radii, at most r: a new particle or a newly exposed element starts at its
-   clearance to every sphere it may touch, of its own body and of the others (no overlap, hence no
-   impulse), and each radius grows each step by at most half of its smallest gap, up to r: growing
-   never makes an overlap. The contact energy a converted element held is released and counted by
-   the fix. The force on an element goes in equal quarters to its four nodes (its centroid is their
-   mean). Each rank computes the force on its own carriers only, from a full neighbour list; the
-   other side of a pair computes the exact negative from the same (communicated) positions and
-   radii, so linear momentum is conserved to round-off.
+   clearance to every sphere and surface it may touch, of its own body and of the others (no
+   overlap, hence no impulse), and each radius grows each step by at most half of its smallest gap,
+   up to r: growing never makes an overlap. The contact energy a converted element held, and what a
+   newly exposed one makes, are counted by the fix with the conversions. A pinball's force goes in
+   equal quarters to its element's four nodes (its centroid is their mean). Pinball pairs: each
+   rank computes the force on its own carriers only, from a full neighbour list; the other side
+   computes the exact negative from the same (communicated) positions and radii. Particle - body:
+   the particle's rank computes both sides, its element's nodes may be ghosts (LAMMPS sums their
+   forces back to the owners). Linear momentum is conserved to round-off.
 ------------------------------------------------------------------------- */
 
 #include "pair_crushable_contact.h"
 
 #include "crushable_mesh_arrays.h"
 #include "fix_crushable_tet.h"
+
+#include "core/free_surface_distance.h"
 
 #include "atom.h"
 #include "math_const.h"
@@ -49,13 +61,13 @@ using namespace LAMMPS_NS;
 using MathConst::MY_PI;
 
 PairCrushableContact::PairCrushableContact(LAMMPS *lmp) :
-    Pair(lmp), elements(nullptr), estar(nullptr), rmax(0.0), nodes_index(-1), elements_bit(0),
-    particles_bit(0), surface_bit(0), missing_node(0), nbodies(1), sph_active(false)
+    Pair(lmp), elements(nullptr), estar(nullptr), rmax(0.0), nodes_index(-1), faces_index(-1), elements_bit(0),
+    particles_bit(0), surface_bit(0), missing_node(0), released_by_surface_change(0.0), nbodies(1), sph_active(false)
 {
   single_enable = 0;
   restartinfo = 0;
   one_coeff = 0;
-  comm_forward = 4;
+  comm_forward = 5;
   finitecutflag = 1;    // inputs may still say 'neighbor multi' with 'collection/interval'
   no_virial_fdotr_compute = 1;    // forces go to the nodes, not to the atoms x f refers to
 }
@@ -118,6 +130,7 @@ void PairCrushableContact::init_style()
   const auto conn = CrushableMesh::find_connectivity(lmp, false);
   if (!conn.found()) error->all(FLERR, "pair_style crushable/contact: no mesh; use crushable/read_mesh first");
   nodes_index = conn.nodes;
+  faces_index = conn.faces;
   elements_bit = group->bitmask[group->find(CrushableMesh::kElementsGroup)];
   particles_bit = group->bitmask[group->find(CrushableMesh::kParticlesGroup)];
   surface_bit = group->bitmask[group->find(CrushableMesh::kSurfaceGroup)];
@@ -132,6 +145,7 @@ void PairCrushableContact::init_style()
   MPI_Allreduce(&rmine, &rmax, 1, MPI_DOUBLE, MPI_MAX, world);
   // no list from LAMMPS: the pair searches its pinballs alone (a pair within r_i + r_j + skin)
   lists.invalidate();
+  surface_lists.invalidate();
   // with pair crushable/sph (hybrid/overlay), particles of one body interact through it alone
   sph_active = force->pair_match("crushable/sph", 1) != nullptr;
 }
@@ -150,6 +164,11 @@ double PairCrushableContact::init_one(int i, int j)
 int PairCrushableContact::body(int i) const
 {
   return (atom->type[i] - 1) % nbodies;
+}
+
+int PairCrushableContact::element_type(int b) const
+{
+  return nbodies + b + 1;
 }
 
 // The reach r_i + r_j of a pair, of their contact radii (at most their pinballs' radii).
@@ -171,20 +190,23 @@ bool PairCrushableContact::in_contact_set(int i, int j) const
 
 // radius[] of the local carriers (elements: their pinball; particles: their contact radius), and the
 // surface elements' centroids of this step's node positions (fix crushable/tet moves its carriers
-// only after the forces; interior ones have no pinball here), then both on the ghosts by forward
-// communication
+// only after the forces; interior ones have no pinball here) and extents, then all on the ghosts by
+// forward communication
 void PairCrushableContact::gather_radii()
 {
   const int nall = atom->nlocal + atom->nghost;
   radius.assign(nall, 0.0);
+  extent.assign(nall, 0.0);
   double **x = atom->x;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (atom->mask[i] & particles_bit) {
       radius[i] = elements->contact_radius(i);
+      if (radius[i] == FixCrushableTet::kNewParticle) extent[i] = element_extent(i);
     } else if ((atom->mask[i] & elements_bit) && (atom->mask[i] & surface_bit)) {
       radius[i] = elements->contact_radius(i);
       const int *tags = atom->iarray[nodes_index][i];
       double c[3] = {0.0, 0.0, 0.0};
+      int node[4];
       bool found = true;
       for (int k = 0; k < 4 && found; ++k) {
         const int m = atom->map(tags[k]);
@@ -193,14 +215,71 @@ void PairCrushableContact::gather_radii()
           missing_node = tags[k];
           break;
         }
-        const int n = domain->closest_image(i, m);
-        for (int d = 0; d < 3; ++d) c[d] += 0.25 * x[n][d];
+        node[k] = domain->closest_image(i, m);
+        for (int d = 0; d < 3; ++d) c[d] += 0.25 * x[node[k]][d];
       }
-      if (found)
-        for (int d = 0; d < 3; ++d) x[i][d] = c[d];
+      if (!found) continue;
+      for (int d = 0; d < 3; ++d) x[i][d] = c[d];
+      for (int k = 0; k < 4; ++k) {
+        const double dx = x[node[k]][0] - c[0], dy = x[node[k]][1] - c[1], dz = x[node[k]][2] - c[2];
+        extent[i] = std::max(extent[i], std::sqrt(dx * dx + dy * dy + dz * dz));
+      }
     }
   }
   comm->forward_comm(this);
+}
+
+// Distance of local element (or just converted particle) i's farthest node from their centroid, 0
+// if a node is not on this rank.
+double PairCrushableContact::element_extent(int i) const
+{
+  double **x = atom->x;
+  const int *tags = atom->iarray[nodes_index][i];
+  int node[4];
+  double c[3] = {0.0, 0.0, 0.0};
+  for (int k = 0; k < 4; ++k) {
+    const int m = atom->map(tags[k]);
+    if (m < 0) return 0.0;
+    node[k] = domain->closest_image(i, m);
+    for (int d = 0; d < 3; ++d) c[d] += 0.25 * x[node[k]][d];
+  }
+  double e = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    const double dx = x[node[k]][0] - c[0], dy = x[node[k]][1] - c[1], dz = x[node[k]][2] - c[2];
+    e = std::max(e, std::sqrt(dx * dx + dy * dy + dz * dz));
+  }
+  return e;
+}
+
+// The nodes of element j (local or ghost; the images nearest to it), their positions, and its free
+// faces now and before this step's conversions (bit k: the face opposite node k has no element
+// across it, or one that is a particle now, or was one before). False when a node or a face
+// neighbour is not on this rank, with missing_node set if strict (an element just converted only
+// counts energy, and its orphan nodes may be gone).
+bool PairCrushableContact::element_nodes(int j, int node[4], Eigen::Vector3d xn[4], unsigned &free_faces,
+                                         unsigned &old_faces, bool strict)
+{
+  double **x = atom->x;
+  const int *tags = atom->iarray[nodes_index][j];
+  const int *across = atom->iarray[faces_index][j];
+  free_faces = old_faces = 0;
+  for (int k = 0; k < 4; ++k) {
+    const int m = atom->map(tags[k]);
+    if (m < 0) {
+      if (strict) missing_node = tags[k];
+      return false;
+    }
+    node[k] = domain->closest_image(j, m);
+    xn[k] = Eigen::Vector3d(x[node[k]][0], x[node[k]][1], x[node[k]][2]);
+    const int n = across[k] > 0 ? atom->map(across[k]) : -1;
+    if (across[k] > 0 && n < 0) {
+      if (strict) missing_node = across[k];
+      return false;
+    }
+    if (n < 0 || (atom->mask[n] & particles_bit)) free_faces |= 1u << k;
+    if (n < 0 || ((atom->mask[n] & particles_bit) && !fresh[n])) old_faces |= 1u << k;
+  }
+  return true;
 }
 
 // After LAMMPS reneighboured: the lists of the carriers with a pinball (surface elements and
@@ -212,24 +291,49 @@ void PairCrushableContact::update_lists()
   for (int i = 0; i < nall; ++i)
     list_reach[i] = (atom->mask[i] & (elements_bit | particles_bit)) && atom->radius[i] > 0.0 ? atom->radius[i] : -1.0;
   lists.update(lmp, list_reach);
+
+  // particles (queries) against surface elements (targets); an element's reach covers its nodes
+  // (a particle touches its faces), with a skin for its deformation until the next build (each
+  // node and its centroid move less than half a skin before LAMMPS reneighbours, so the extent
+  // grows by less than a skin). A listed atom keeps the reach it was listed with, or every step's
+  // deformation would rebuild the lists. A particle just made from an element stays a target for
+  // this step (the surface before the conversion holds it).
+  const double skin = neighbor->skin;
+  const bool renumbered = surface_lists.stale(lmp);
+  surface_reach.assign(nall, -1.0);
+  is_query.assign(nall, 0);
+  is_target.assign(nall, 0);
+  for (int i = 0; i < nall; ++i) {
+    const int mask = atom->mask[i];
+    if (!(atom->radius[i] > 0.0)) continue;
+    const bool particle = mask & particles_bit, surface = (mask & elements_bit) && (mask & surface_bit);
+    if (!particle && !surface) continue;
+    is_query[i] = particle;
+    is_target[i] = surface || (particle && fresh[i]);
+    const double listed = renumbered ? -1.0 : surface_lists.listed_reach(i);
+    double want = atom->radius[i];
+    if (is_target[i]) want = std::max(want, extent[i] + skin);
+    surface_reach[i] = want <= listed || (is_target[i] && extent[i] <= listed) ? std::max(listed, atom->radius[i]) : want;
+  }
+  surface_lists.update(lmp, surface_reach, is_query, is_target);
 }
 
 // Contact radii of particles and surface elements: a new one (a new particle, a newly exposed
-// element, or any at the first step) takes its clearance to the pinballs it may touch, of its own
-// body and of the others (half of it to another new one), the others grow by half of their smallest
-// gap to them; none grows towards a new one this step. So no pinball ever appears or grows into an
-// overlap: an element exposed under the penetrator, or a particle made there, would otherwise start
-// deep in contact and the penalty would create energy. Two elements of a body never touch.
+// element, or any at the first step) takes its clearance to the pinballs and surfaces it may touch,
+// of its own body and of the others (half of it to another new particle), the others grow by half
+// of their smallest gap to them; none grows towards a new one this step. So no pinball ever appears
+// or grows into an overlap: an element exposed under the penetrator, or a particle made there,
+// would otherwise start deep in contact and the penalty would create energy. Two elements of a body
+// never touch; an element's radius matters only against the other bodies' elements.
 void PairCrushableContact::set_contact_radii()
 {
   double **x = atom->x;
-  const double fresh = FixCrushableTet::kNewParticle;
   double released = 0.0;
   for (int ii = 0; ii < lists.inum(); ++ii) {
     const int i = lists.atom(ii);
     const bool particle_i = atom->mask[i] & particles_bit;
     if (!particle_i && !(atom->mask[i] & surface_bit)) continue;
-    const bool new_i = radius[i] == fresh;
+    const bool new_i = fresh[i];
     double r = atom->radius[i], gap = std::numeric_limits<double>::infinity();
     const int *jlist = lists.neighbours(ii);
     for (int jj = 0; jj < lists.count(ii); ++jj) {
@@ -238,17 +342,33 @@ void PairCrushableContact::set_contact_radii()
       if (!particle_j && !(atom->mask[j] & surface_bit)) continue;    // j has no pinball
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
-      const bool new_j = radius[j] == fresh;
-      // as a surface element, a new particle i touched the other bodies and the particles of its
-      // own body: those contacts end (their energy is counted as released by the conversion)
-      if (new_i && particle_i && !new_j && elements->release_radius(i) != fresh && (body(i) != body(j) || particle_j))
+      // as a surface element, a new particle i touched the other bodies' elements: those contacts
+      // end (their energy is counted as released by the conversion; its contacts with particles
+      // are counted from the particles' side, as a change of the body's surface)
+      if (new_i && particle_i && !particle_j && !fresh[j] && elements->release_radius(i) != FixCrushableTet::kNewParticle &&
+          body(i) != body(j))
         released += energy(i, j, elements->release_radius(i) + radius[j] - d);
       if (!in_contact_set(i, j)) continue;    // particles of one body with pair crushable/sph
-      if (new_i) r = std::min(r, new_j ? 0.5 * d : d - radius[j]);
-      else gap = std::min(gap, new_j ? 0.0 : d - radius[i] - radius[j]);
+      if (!particle_i && particle_j) continue;    // a particle meets the element's faces, not its pinball
+      if (particle_i && !particle_j) continue;    // the body's surface, below
+      if (new_i) r = std::min(r, fresh[j] ? 0.5 * d : d - radius[j]);
+      else gap = std::min(gap, fresh[j] ? 0.0 : d - radius[i] - radius[j]);
+    }
+    if (particle_i && surface_lists.list_of(i) >= 0) {
+      for (int b = 0; b < nbodies; ++b) {
+        const SurfaceContact &sc = contacts[surface_lists.list_of(i) * nbodies + b];
+        if (new_i) {
+          if (sc.found) r = std::min(r, sc.s);
+          continue;
+        }
+        // not towards a newly exposed element, nor into the surface this step's conversions
+        // removed (the energy they release is counted against it, at this radius)
+        if (sc.found) gap = std::min(gap, sc.fresh_element ? 0.0 : sc.s - radius[i]);
+        if (sc.changed && sc.found_before) gap = std::min(gap, sc.s_before - radius[i]);
+      }
     }
     if (!new_i) r = gap > 0.0 ? std::min(atom->radius[i], radius[i] + 0.5 * gap) : radius[i];
-    elements->contact_radius(i) = r;
+    elements->contact_radius(i) = std::max(0.0, r);
   }
   elements->add_conversion_energy(released);
 }
@@ -259,6 +379,22 @@ double PairCrushableContact::energy(int i, int j, double delta) const
   if (!(delta > 0.0)) return 0.0;
   const double rstar = atom->radius[i] * atom->radius[j] / (atom->radius[i] + atom->radius[j]);
   return 8.0 / 15.0 * estar[atom->type[i]][atom->type[j]] * std::sqrt(rstar) * delta * delta * std::sqrt(delta);
+}
+
+// Hertz energy of particle i on the surface of body b at overlap delta, R* = r_i (0 if apart).
+double PairCrushableContact::surface_energy(int i, int b, double delta) const
+{
+  if (!(delta > 0.0)) return 0.0;
+  return 8.0 / 15.0 * estar[atom->type[i]][element_type(b)] * std::sqrt(atom->radius[i]) * delta * delta * std::sqrt(delta);
+}
+
+// The energy of particle i on the surface of body b at signed distance s_ (if found). A centre
+// deeper in the body than the particle's radius has no contact: the faces within the lists' reach
+// tell inside from outside only up to there (a particle so deep has tunnelled in).
+double PairCrushableContact::surface_energy_at(int i, int b, bool found, double s_) const
+{
+  if (!found || s_ < -atom->radius[i]) return 0.0;
+  return surface_energy(i, b, radius[i] - s_);
 }
 
 // Force fi on carrier i: on a particle itself, on an element in quarters on its nodes.
@@ -281,16 +417,156 @@ void PairCrushableContact::add_force(int i, const double *fi)
   }
 }
 
+// Element j's nodes, positions and free faces now and before this step's conversions, found once a
+// step (element_nodes) for all the particles near it. Null when a node or face neighbour is not on
+// this rank (missing_node set if strict).
+const PairCrushableContact::ElementGeometry *PairCrushableContact::element_geometry(int j, bool strict)
+{
+  if (geometry_slot[j] < 0) {
+    geometry_slot[j] = static_cast<int>(geometry.size());
+    geometry.emplace_back();
+    ElementGeometry &g = geometry.back();
+    const int saved = missing_node;
+    g.ok = element_nodes(j, g.node, g.xn, g.faces, g.old_faces, true);
+    g.missing = missing_node;
+    missing_node = saved;
+  }
+  const ElementGeometry &g = geometry[geometry_slot[j]];
+  if (!g.ok && strict) missing_node = g.missing;
+  return g.ok ? &g : nullptr;
+}
+
+// Particle ii of the lists against the free surface of each body near it (contacts[ii nbodies + b]):
+// the free faces of the surface elements within reach; and where this step's conversions changed
+// it, the surface before them (with the elements just converted, without the faces they exposed).
+// None of it depends on the contact radius: set_contact_radii and the forces share it.
+void PairCrushableContact::find_surface_contacts(int ii)
+{
+  double **x = atom->x;
+  const int i = surface_lists.atom(ii);
+  const Eigen::Vector3d c(x[i][0], x[i][1], x[i][2]);
+  surface.resize(nbodies);
+  before.resize(nbodies);
+  changed.assign(nbodies, 0);
+  for (int b = 0; b < nbodies; ++b) {
+    surface[b].reset(c);
+    before[b].reset(c);
+  }
+  offered.clear();
+  const double skin = neighbor->skin;
+  const int *jlist = surface_lists.neighbours(ii);
+  for (int jj = 0; jj < surface_lists.count(ii); ++jj) {
+    const int j = jlist[jj];
+    const bool converted = fresh[j] && (atom->mask[j] & particles_bit);
+    if (!converted && (!(atom->mask[j] & elements_bit) || !in_contact_set(i, j))) continue;
+    const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+    const double reach = atom->radius[i] + extent[j] + skin;
+    if (!converted && dx * dx + dy * dy + dz * dz >= reach * reach) continue;    // out of reach of its faces
+    const ElementGeometry *g = element_geometry(j, !converted);
+    if (!g) continue;
+    const unsigned faces = converted ? 0u : g->faces;    // a converted element has none now
+    const unsigned old_faces = update->setupflag != 0 ? faces : g->old_faces;
+    if (faces == 0 && old_faces == 0) continue;
+    const int id = static_cast<int>(offered.size());
+    offered.push_back(j);
+    const int b = body(j);
+    if (faces) surface[b].offer(g->xn, faces, id);
+    if (old_faces) before[b].offer(g->xn, old_faces, id);
+    if (old_faces != faces) changed[b] = 1;
+  }
+  for (int b = 0; b < nbodies; ++b) {
+    SurfaceContact &sc = contacts[ii * nbodies + b];
+    sc = SurfaceContact();
+    sc.changed = changed[b];
+    if ((sc.found_before = before[b].found())) sc.s_before = before[b].s();
+    if (!(sc.found = surface[b].found())) continue;
+    const int j = offered[surface[b].element()];
+    sc.s = surface[b].s();
+    sc.n = surface[b].n();
+    sc.fresh_element = fresh[j];
+    const ElementGeometry *g = element_geometry(j, true);
+    for (int k = 0; k < 4; ++k) {
+      sc.w[k] = surface[b].weights()[k];
+      sc.node[k] = g->node[k];
+    }
+  }
+}
+
+// Particle i against the free surface of each body: one contact per body, at the nearest point of
+// its surface (a particle over an edge or a corner of two faces feels one surface, not two). The
+// force on i goes to fi, the reactions straight onto the nodes of the face holding that point.
+void PairCrushableContact::particle_on_surfaces(int ii, double *fi, double &dt_min, double &overlap,
+                                                double &potential)
+{
+  double **v = atom->v, **f = atom->f;
+  const int i = surface_lists.atom(ii);
+  const double skin = neighbor->skin;
+  double u_total = 0.0;
+  bool affected = false;
+  for (int b = 0; b < nbodies; ++b) {
+    const SurfaceContact &sc = contacts[ii * nbodies + b];
+    const double u = surface_energy_at(i, b, sc.found, sc.s);
+    u_total += u;
+    if (sc.changed && surface_energy_at(i, b, sc.found_before, sc.s_before) != u) affected = true;
+    if (!sc.found) continue;
+    const double s_ = sc.s;
+    const Eigen::Vector3d &n = sc.n;
+    const double *w = sc.w;
+    const double delta = radius[i] - s_;
+    // a pair closing fast must not overlap deeply within one step: the step lets the centre
+    // approach the surface by at most a quarter of the particle's radius
+    if (s_ - radius[i] < skin) {
+      double approach = 0.0;
+      for (int d = 0; d < 3; ++d) {
+        double vq = 0.0;
+        for (int k = 0; k < 4; ++k) vq += w[k] * v[sc.node[k]][d];
+        approach += (v[i][d] - vq) * n[d];
+      }
+      if (approach < 0.0) dt_min = std::min(dt_min, 0.25 * atom->radius[i] / -approach);
+    }
+    if (!(u > 0.0)) continue;
+    potential += u;
+    if (eflag_global) eng_vdwl += u;
+    const double k0 = estar[atom->type[i]][element_type(b)] * std::sqrt(atom->radius[i]);
+    const double fmag = 4.0 / 3.0 * k0 * delta * std::sqrt(delta);
+    for (int d = 0; d < 3; ++d) {
+      const double fd = fmag * n[d];
+      fi[d] += fd;
+      for (int k = 0; k < 4; ++k) f[sc.node[k]][d] -= w[k] * fd;
+    }
+    overlap = std::max(overlap, delta / atom->radius[i]);
+    // stable step of the contact as a spring of stiffness dF/d delta on half the particle's mass
+    const double stiffness = 2.0 * k0 * std::sqrt(delta);
+    dt_min = std::min(dt_min, 2.0 * std::sqrt(0.5 * atom->rmass[i] / stiffness));
+  }
+  // The step's conversions changed a surface this particle touches (its energy against the surface
+  // before them differs): they released what it held when they happened, at the end of the last
+  // step, at the positions of the last force computation (the energy stored then), less what it
+  // holds on the new surface (taken at this step's positions).
+  double &stored = elements->surface_contact_energy(i);
+  if (update->setupflag == 0 && affected && !fresh[i]) released_by_surface_change += stored - u_total;
+  stored = u_total;
+}
+
 void PairCrushableContact::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   missing_node = 0;
   gather_radii();
+  const int nall = atom->nlocal + atom->nghost;
+  fresh.resize(nall);
+  for (int i = 0; i < nall; ++i) fresh[i] = radius[i] == FixCrushableTet::kNewParticle;
   update_lists();
+  // the particles' surfaces, with each element's geometry found once
+  geometry_slot.assign(nall, -1);
+  geometry.clear();
+  contacts.resize(static_cast<std::size_t>(surface_lists.inum()) * nbodies);
+  for (int ii = 0; ii < surface_lists.inum(); ++ii) find_surface_contacts(ii);
   if (update->setupflag == 0) {    // the radii change over steps, not at the set-up of a run
     set_contact_radii();
     gather_radii();
   }
+  released_by_surface_change = 0.0;
 
   double **x = atom->x, **v = atom->v;
   const double skin = neighbor->skin;
@@ -298,11 +574,15 @@ void PairCrushableContact::compute(int eflag, int vflag)
   for (int ii = 0; ii < lists.inum(); ++ii) {
     const int i = lists.atom(ii);
     const int itype = atom->type[i];
+    const bool particle_i = atom->mask[i] & particles_bit;
     const int *jlist = lists.neighbours(ii);
     double fi[3] = {0.0, 0.0, 0.0};
+    if (particle_i && surface_lists.list_of(i) >= 0)
+      particle_on_surfaces(surface_lists.list_of(i), fi, dt_min, overlap, potential);
+    // pinball pairs: element - element of two bodies, particle - particle
     for (int jj = 0; jj < lists.count(ii); ++jj) {
       const int j = jlist[jj];
-      if (!in_contact_set(i, j)) continue;
+      if (particle_i != static_cast<bool>(atom->mask[j] & particles_bit) || !in_contact_set(i, j)) continue;
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
       const double rij = reach(i, j);
@@ -335,14 +615,15 @@ void PairCrushableContact::compute(int eflag, int vflag)
     }
     if (fi[0] != 0.0 || fi[1] != 0.0 || fi[2] != 0.0) add_force(i, fi);
   }
+  elements->add_conversion_energy(released_by_surface_change);
   elements->report_contact_time_step(dt_min);
   elements->report_contact_overlap(overlap);
   elements->report_contact_energy(potential);
   int missing = missing_node, any = 0;
   MPI_Allreduce(&missing, &any, 1, MPI_INT, MPI_MAX, world);
   if (any > 0)
-    error->all(FLERR, "pair crushable/contact: node {} of an element in contact is not known on its "
-                      "element's rank; increase 'comm_modify cutoff'", any);
+    error->all(FLERR, "pair crushable/contact: atom {} (a node or face neighbour of an element in contact) is "
+                      "not known on a rank that needs it; increase 'comm_modify cutoff'", any);
 }
 
 // radius and position; a periodic image's position is shifted as LAMMPS's own forward comm does
@@ -358,6 +639,7 @@ int PairCrushableContact::pack_forward_comm(int n, int *list_, double *buf, int 
   for (int k = 0; k < n; ++k) {
     const int j = list_[k];
     buf[m++] = radius[j];
+    buf[m++] = extent[j];
     buf[m++] = atom->x[j][0] + dx;
     buf[m++] = atom->x[j][1] + dy;
     buf[m++] = atom->x[j][2] + dz;
@@ -370,11 +652,17 @@ void PairCrushableContact::unpack_forward_comm(int n, int first, double *buf)
   int m = 0;
   for (int k = first; k < first + n; ++k) {
     radius[k] = buf[m++];
+    extent[k] = buf[m++];
     for (int d = 0; d < 3; ++d) atom->x[k][d] = buf[m++];
   }
 }
 
 double PairCrushableContact::memory_usage()
 {
-  return static_cast<double>(radius.capacity() + list_reach.capacity()) * sizeof(double) + lists.memory_usage();
+  return static_cast<double>(radius.capacity() + extent.capacity() + list_reach.capacity() + surface_reach.capacity()) *
+             sizeof(double) +
+         static_cast<double>(fresh.capacity() + is_query.capacity() + is_target.capacity()) +
+         static_cast<double>(geometry_slot.capacity() * sizeof(int) + geometry.capacity() * sizeof(ElementGeometry) +
+                             contacts.capacity() * sizeof(SurfaceContact)) +
+         lists.memory_usage() + surface_lists.memory_usage();
 }

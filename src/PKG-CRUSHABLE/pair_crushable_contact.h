@@ -11,9 +11,14 @@ PairStyle(crushable/contact,PairCrushableContact);
 #ifndef LMP_PAIR_CRUSHABLE_CONTACT_H
 #define LMP_PAIR_CRUSHABLE_CONTACT_H
 
+#include "core/free_surface_distance.h"
 #include "crushable_neighbour_lists.h"
+#include "crushable_surface_lists.h"
 #include "pair.h"
 
+#include <Eigen/Core>
+
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -41,11 +46,18 @@ class PairCrushableContact : public Pair {
   double **estar;                  // effective modulus E* of each type pair (Pa)
   double rmax;                     // largest pinball radius (m)
   std::vector<double> radius;      // contact radius of every local+ghost carrier, this step
-  int nodes_index;                 // custom array i2_crushable_nodes
+  std::vector<double> extent;      // surface elements: farthest node from the centroid (m)
+  std::vector<char> fresh;         // a new particle or newly exposed element, this step
+  int nodes_index, faces_index;    // custom arrays i2_crushable_nodes, i2_crushable_faces
   int elements_bit, particles_bit, surface_bit;
   int missing_node;                // tag of a node add_force did not find (0: none)
   CrushableNeighbourLists lists;   // of the carriers with a pinball
   std::vector<double> list_reach;  // their pinball radii (-1: none), for the lists
+  CrushableSurfaceLists surface_lists;          // particles against surface elements
+  std::vector<double> surface_reach;            // their reaches, for those lists
+  std::vector<char> is_query, is_target;
+
+  double released_by_surface_change;    // contact energy the step's conversions released (< 0: made)
 
   void allocate();
   int nbodies;                     // bodies of crushable/read_mesh (= the node types)
@@ -53,6 +65,38 @@ class PairCrushableContact : public Pair {
   int body(int i) const;
   double reach(int i, int j) const;
   double energy(int i, int j, double delta) const;
+  double surface_energy(int i, int b, double delta) const;
+  int element_type(int b) const;    // atom type of body b's elements
+  double element_extent(int i) const;
+  bool element_nodes(int j, int node[4], Eigen::Vector3d x[4], unsigned &free_faces, unsigned &old_faces,
+                     bool strict);
+  double surface_energy_at(int i, int b, bool found, double s) const;
+  void particle_on_surfaces(int ii, double *fi, double &dt_min, double &overlap, double &potential);
+  // an element's nodes, their positions, its free faces now and before this step's conversions
+  struct ElementGeometry {
+    bool ok;
+    int missing;
+    int node[4];
+    Eigen::Vector3d xn[4];
+    unsigned faces, old_faces;
+  };
+  std::vector<int> geometry_slot;           // per atom: index into geometry, -1: not yet this step
+  std::vector<ElementGeometry> geometry;
+  const ElementGeometry *element_geometry(int j, bool strict);
+  // a particle's contact with one body's free surface this step: signed distance, its gradient,
+  // the nearest point's weights on its element's nodes; and the surface before the conversions
+  struct SurfaceContact {
+    bool found = false, changed = false, found_before = false, fresh_element = false;
+    double s = 0.0, s_before = 0.0;
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    double w[4] = {0, 0, 0, 0};
+    int node[4] = {0, 0, 0, 0};
+  };
+  std::vector<SurfaceContact> contacts;    // per list entry ii and body: ii * nbodies + b
+  void find_surface_contacts(int ii);
+  std::vector<int> offered;                // scratch: the elements offered to the surfaces
+  std::vector<crushable::FreeSurfaceDistance> surface, before;
+  std::vector<char> changed;
   bool in_contact_set(int i, int j) const;
   void gather_radii();
   void update_lists();

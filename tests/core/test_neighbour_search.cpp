@@ -148,3 +148,60 @@ TEST(NeighbourSearch, CoincidentPointsAndBadInput)
   c.x[2] = Vec3(std::nan(""), 0, 0);
   EXPECT_THROW(search.build(c.x, c.reach, c.owned, 0.0), std::invalid_argument);
 }
+
+// The particle - surface lists: each owned query point lists exactly the target points in range
+// (a point both query and target not itself), after a build and after points joined and earlier
+// targets turned into queries (elements converted into particles), against all pairs.
+TEST(NeighbourSearch, BipartiteListsMatchAllPairs)
+{
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int n = 2000;
+  Cloud c;
+  std::vector<char> query(n), target(n);
+  for (int p = 0; p < n; ++p) {
+    c.x.emplace_back(0.02 * u(rng), 0.02 * u(rng), 0.01 * u(rng));
+    const bool is_target = u(rng) < 0.6;    // surface elements with their extents, or particles
+    c.reach.push_back(is_target ? 4e-4 + 1.2e-3 * u(rng) : 2e-4 + 3e-4 * u(rng));
+    c.owned.push_back(u(rng) < 0.8);
+    target[p] = is_target;
+    query[p] = !is_target || u(rng) < 0.05;
+  }
+  const double skin = 5e-4;
+  auto expect_bipartite = [&](const crushable::NeighbourSearch &search, int np, double cut_skin) {
+    std::size_t total = 0;
+    for (int p = 0; p < np; ++p) {
+      std::set<int> expected;
+      for (int q = 0; q < np; ++q) {
+        const double cut = c.reach[p] + c.reach[q] + cut_skin;
+        if (q != p && query[p] && c.owned[p] && target[q] && (c.x[p] - c.x[q]).squaredNorm() <= cut * cut)
+          expected.insert(q);
+      }
+      const int *list = search.neighbours(p);
+      std::vector<int> got(list, list + search.count(p));
+      std::sort(got.begin(), got.end());
+      EXPECT_EQ(std::adjacent_find(got.begin(), got.end()), got.end()) << "point " << p << " twice";
+      EXPECT_EQ(std::set<int>(got.begin(), got.end()), expected) << "point " << p;
+      total += expected.size();
+    }
+    EXPECT_GT(total, 0u);
+  };
+  crushable::NeighbourSearch search;
+  const int first = 1700;
+  std::vector<Vec3> x(c.x.begin(), c.x.begin() + first);
+  std::vector<double> reach(c.reach.begin(), c.reach.begin() + first);
+  std::vector<char> owned(c.owned.begin(), c.owned.begin() + first), q(query.begin(), query.begin() + first),
+      t(target.begin(), target.begin() + first);
+  search.build_bipartite(x, reach, owned, q, t, skin);
+  expect_bipartite(search, first, skin);
+  // 300 join; 40 earlier targets become queries too (with the larger skin of an extension)
+  std::vector<int> became;
+  for (int p = 0; p < first && became.size() < 40; ++p)
+    if (target[p] && !query[p] && c.owned[p]) {
+      query[p] = 1;
+      became.push_back(p);
+    }
+  search.add_bipartite(c.x, c.reach, c.owned, query, target, skin, first, became);
+  // the new pairs are those within the skin given to the extension (the same here)
+  expect_bipartite(search, n, skin);
+}

@@ -186,6 +186,72 @@ void NeighbourSearch::add(const std::vector<Eigen::Vector3d> &x, const std::vect
   make_lists(np);
 }
 
+void NeighbourSearch::build_bipartite(const std::vector<Eigen::Vector3d> &x, const std::vector<double> &reach,
+                                      const std::vector<char> &owned, const std::vector<char> &query,
+                                      const std::vector<char> &target, double skin)
+{
+  check(x, reach, owned, skin);
+  if (query.size() != x.size() || target.size() != x.size())
+    throw std::invalid_argument("neighbour search: query or target flags differ in size from the positions");
+  const int np = static_cast<int>(x.size());
+  double rtop = 0.0;
+  for (int p = 0; p < np; ++p)
+    if (target[p]) rtop = std::max(rtop, reach[p]);
+  Level levels[kLevels];
+  for (int p = 0; p < np; ++p) {
+    if (!target[p]) continue;
+    int k = kLevels - 1;
+    if (reach[p] > 0.0) k = std::min(kLevels - 1, static_cast<int>(std::floor(std::log2(rtop / reach[p]))));
+    levels[k].points.push_back(p);
+    levels[k].rmax = std::max(levels[k].rmax, reach[p]);
+  }
+  for (auto &level : levels)
+    if (!level.points.empty()) level.bin(x, skin);
+  found.clear();
+  for (int p = 0; p < np; ++p) {
+    if (!query[p] || !owned[p]) continue;
+    for (const Level &level : levels) {
+      if (level.points.empty()) continue;
+      level.for_each_near(x[p], reach[p] + level.rmax + skin, [&](int q) {
+        const double cut = reach[p] + reach[q] + skin;
+        if (q != p && (x[p] - x[q]).squaredNorm() <= cut * cut) found.emplace_back(p, q);
+      });
+    }
+  }
+  offsets.assign(1, 0);
+  neighbour.clear();
+  make_lists(np);
+}
+
+void NeighbourSearch::add_bipartite(const std::vector<Eigen::Vector3d> &x, const std::vector<double> &reach,
+                                    const std::vector<char> &owned, const std::vector<char> &query,
+                                    const std::vector<char> &target, double skin, int first_new,
+                                    const std::vector<int> &became_queries)
+{
+  check(x, reach, owned, skin);
+  const int np = static_cast<int>(x.size());
+  if (first_new != points() || first_new > np || query.size() != x.size() || target.size() != x.size())
+    throw std::invalid_argument("neighbour search: the points to add do not follow the listed ones");
+  std::vector<char> scanned(np, 0);    // new points and new queries: they search all others
+  for (int p = first_new; p < np; ++p) scanned[p] = 1;
+  for (int p : became_queries) scanned[p] = 1;
+  auto in_range = [&](int p, int q) {
+    const double cut = reach[p] + reach[q] + skin;
+    return (x[p] - x[q]).squaredNorm() <= cut * cut;
+  };
+  found.clear();
+  for (int p = 0; p < np; ++p) {
+    if (!scanned[p]) continue;
+    for (int q = 0; q < np; ++q) {
+      if (q == p || !in_range(p, q)) continue;
+      if (query[p] && owned[p] && target[q]) found.emplace_back(p, q);
+      // an old query that the new target p joins (a scanned q finds that pair itself)
+      if (p >= first_new && target[p] && query[q] && owned[q] && !scanned[q]) found.emplace_back(q, p);
+    }
+  }
+  make_lists(np);
+}
+
 void NeighbourSearch::make_lists(int np)
 {
   if (found.size() + neighbour.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))

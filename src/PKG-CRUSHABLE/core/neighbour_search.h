@@ -26,6 +26,18 @@ class NeighbourSearch {
   // of a few elements per step would otherwise rebuild everything every step).
   void add(const std::vector<Eigen::Vector3d> &x, const std::vector<double> &reach,
            const std::vector<char> &owned, double skin, int first_new);
+  // Bipartite lists: for each owned query point (query[p] != 0), the target points (target[q] != 0)
+  // within range, and nothing else (a point may be both: not its own neighbour). Queries that are
+  // not targets are never scanned for, so only the targets are binned.
+  void build_bipartite(const std::vector<Eigen::Vector3d> &x, const std::vector<double> &reach,
+                       const std::vector<char> &owned, const std::vector<char> &query,
+                       const std::vector<char> &target, double skin);
+  // Points first_new .. x.size()-1 joined since the last bipartite build, and the earlier points
+  // `became_queries` turned into queries: their pairs are added, by a direct scan.
+  void add_bipartite(const std::vector<Eigen::Vector3d> &x, const std::vector<double> &reach,
+                     const std::vector<char> &owned, const std::vector<char> &query,
+                     const std::vector<char> &target, double skin, int first_new,
+                     const std::vector<int> &became_queries);
   int points() const { return static_cast<int>(offsets.size()) - 1; }
   int count(int p) const { return offsets[p + 1] - offsets[p]; }
   const int *neighbours(int p) const { return neighbour.data() + offsets[p]; }

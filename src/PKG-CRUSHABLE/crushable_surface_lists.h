@@ -1,0 +1,56 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   crushable: the lists of pair crushable/contact's particle - surface contact: for each local
+   particle, the surface elements (local and ghost) whose faces it may touch, by the bipartite search
+   of core/neighbour_search.h (only the targets are binned, and no element - element pair is ever
+   looked at; before the first particle there is nothing to search). Rebuilt after every
+   reneighbouring of LAMMPS, extended between them: new particles and newly exposed elements join,
+   and an element that became a particle gets a list of its own while staying in the others' lists
+   until the next build (the surface before this step's conversions still holds it).
+------------------------------------------------------------------------- */
+#ifndef LMP_CRUSHABLE_SURFACE_LISTS_H
+#define LMP_CRUSHABLE_SURFACE_LISTS_H
+
+#include "core/neighbour_search.h"
+
+#include "lmptype.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+class LAMMPS;
+
+class CrushableSurfaceLists {
+ public:
+  // Atoms with reach[i] >= 0 are points; query[i]: a local one gets a list; target[i]: it may be in
+  // the lists, j listed for i when |x_i - x_j| <= reach_i + reach_j + skin. All have nlocal + nghost
+  // entries. A listed atom must not ask for a larger reach than it was listed with, nor stop being
+  // a target, before LAMMPS reneighbours (that rebuilds).
+  void update(LAMMPS *lmp, const std::vector<double> &reach, const std::vector<char> &query,
+              const std::vector<char> &target);
+  void invalidate() { built_at = -1; }
+  bool stale(LAMMPS *lmp) const;
+  double listed_reach(int i) const { return i < static_cast<int>(listed.size()) && listed[i] ? r[listed[i] - 1] : -1.0; }
+  // the list of local atom i (-1: none), and the lists as those of CrushableNeighbourLists
+  int list_of(int i) const { return i < static_cast<int>(list_index.size()) ? list_index[i] : -1; }
+  int inum() const { return static_cast<int>(ilist.size()); }
+  int atom(int ii) const { return ilist[ii]; }
+  int count(int ii) const { return offsets[ii + 1] - offsets[ii]; }
+  const int *neighbours(int ii) const { return jatoms.data() + offsets[ii]; }
+  double memory_usage() const;
+
+ private:
+  bigint built_at = -1;
+  std::vector<int> atoms, listed, ilist, list_index, offsets, jatoms;
+  std::vector<Eigen::Vector3d> x;
+  std::vector<double> r;
+  std::vector<char> owned, is_query, is_target;
+  crushable::NeighbourSearch search;
+  void build(LAMMPS *lmp, const std::vector<double> &reach, const std::vector<char> &query,
+             const std::vector<char> &target);
+  void gather_positions(LAMMPS *lmp);
+  void make_atom_lists(int nall);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
