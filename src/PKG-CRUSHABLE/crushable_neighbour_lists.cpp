@@ -15,19 +15,15 @@ namespace {
 constexpr std::size_t kMostAdded = 64;
 }    // namespace
 
-bool CrushableNeighbourLists::stale(LAMMPS *lmp) const
-{
-  const int nall = lmp->atom->nlocal + lmp->atom->nghost;
-  return built_at != lmp->neighbor->ncalls || built_at < 0 || static_cast<int>(listed.size()) != nall;
-}
-
 void CrushableNeighbourLists::update(LAMMPS *lmp, const std::vector<double> &reach)
 {
-  if (stale(lmp)) {
+  Atom *atom = lmp->atom;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const bool reneighboured = built_at != lmp->neighbor->ncalls || built_at < 0;
+  if (reneighboured || static_cast<int>(listed.size()) != nall) {
     build(lmp, reach);
     return;
   }
-  const int nall = lmp->atom->nlocal + lmp->atom->nghost;
   // Between reneighbourings the atoms keep their indices; erosion only gives some of them a reach
   // (new particles, newly exposed surface). Those join the lists; a listed atom whose reach grew
   // or vanished (not done by erosion) needs a rebuild.

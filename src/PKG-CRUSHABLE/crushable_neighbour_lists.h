@@ -27,19 +27,12 @@ class CrushableNeighbourLists {
   // reach are added (within reach_i + reach_j + 2 skin). reach has nlocal + nghost entries.
   void update(LAMMPS *lmp, const std::vector<double> &reach);
   void invalidate() { built_at = -1; }
-  // whether the next update rebuilds (LAMMPS has reneighboured: the atoms are renumbered)
-  bool stale(LAMMPS *lmp) const;
   // the local atoms with a list, and each one's neighbours as atom indices (ii is not i's rank
   // among the locals once atoms have been added)
   int inum() const { return static_cast<int>(ilist.size()); }
   int atom(int ii) const { return ilist[ii]; }
   int count(int ii) const { return offsets[ii + 1] - offsets[ii]; }
   const int *neighbours(int ii) const { return jatoms.data() + offsets[ii]; }
-  // the reach atom i was listed with (-1: not listed), valid until the atoms are renumbered
-  double listed_reach(int i) const
-  {
-    return i < static_cast<int>(listed.size()) && listed[i] ? r[listed[i] - 1] : -1.0;
-  }
   double memory_usage() const;
 
  private:
