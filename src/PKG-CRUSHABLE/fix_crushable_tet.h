@@ -33,6 +33,17 @@ struct PointScalars;
 
 namespace LAMMPS_NS {
 
+// Told by fix crushable/tet, on every rank together, when the step's conversions are done (the
+// new particles and the newly exposed surface flagged on the ghosts too, the positions those of
+// the step's forces): pair crushable/contact counts the contact energy they released then.
+class CrushableConversionListener {
+ public:
+  virtual void conversions_done() = 0;
+
+ protected:
+  ~CrushableConversionListener() = default;    // never deleted through this
+};
+
 class FixCrushableTet : public Fix {
  public:
   FixCrushableTet(class LAMMPS *, int, char **);
@@ -89,6 +100,11 @@ class FixCrushableTet : public Fix {
   double contact_energy_total();    // collective
   // contact energy that a conversion releases (counted with the conversions' kinetic energy)
   void add_conversion_energy(double e) { energy[EROSION] += e; }
+  void listen_to_conversions(CrushableConversionListener *l) { conversion_listener = l; }
+  void stop_listening(CrushableConversionListener *l)
+  {
+    if (conversion_listener == l) conversion_listener = nullptr;
+  }
 
   // ---- for the fragment computes: the scalars of element or particle i ----
   crushable::PointScalars carrier_scalars(int i) const;
@@ -151,6 +167,7 @@ class FixCrushableTet : public Fix {
   } step_limit;
   bool step_limit_reported = false;
   bool step_exceeded_warned = false;    // a fixed time step above the stable one, said once
+  CrushableConversionListener *conversion_listener = nullptr;
   // local energy accumulators (J), see compute_vector; EROSION: kinetic energy of the nodes' motion
   // relative to the particle, which a conversion removes
   enum Energy { WORK = 0, PLASTIC, DAMAGE_HEAT, FRACTURE, COMPACTION, VISCOUS, EROSION, NENERGY };

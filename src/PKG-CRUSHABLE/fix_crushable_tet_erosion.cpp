@@ -117,6 +117,7 @@ void FixCrushableTet::convert_eroded()
   comm->forward_comm(this, 3);
   // no reneighbouring: the atoms keep their indices, and the pair styles add the new particles and
   // surface to their lists (crushable_neighbour_lists.h)
+  if (conversion_listener) conversion_listener->conversions_done();
 }
 
 // The face neighbours of eroded elements, some of them ghosts here, join crushable_surface on their

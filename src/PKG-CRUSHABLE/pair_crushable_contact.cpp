@@ -62,7 +62,7 @@ using MathConst::MY_PI;
 
 PairCrushableContact::PairCrushableContact(LAMMPS *lmp) :
     Pair(lmp), elements(nullptr), estar(nullptr), rmax(0.0), nodes_index(-1), faces_index(-1), elements_bit(0),
-    particles_bit(0), surface_bit(0), missing_node(0), released_by_surface_change(0.0), nbodies(1), sph_active(false)
+    particles_bit(0), surface_bit(0), missing_node(0), nbodies(1), sph_active(false)
 {
   single_enable = 0;
   restartinfo = 0;
@@ -74,6 +74,8 @@ PairCrushableContact::PairCrushableContact(LAMMPS *lmp) :
 
 PairCrushableContact::~PairCrushableContact()
 {
+  // the fix may be gone already (unfix); find it by its ID
+  if (auto *fix = dynamic_cast<FixCrushableTet *>(modify->get_fix_by_id(fix_id))) fix->stop_listening(this);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -124,6 +126,7 @@ void PairCrushableContact::init_style()
   if (!fix || strcmp(fix->style, "crushable/tet") != 0)
     error->all(FLERR, "pair_style crushable/contact: {} is not the ID of a fix crushable/tet", fix_id);
   elements = dynamic_cast<FixCrushableTet *>(fix);
+  elements->listen_to_conversions(this);
   if (!force->newton_pair) error->all(FLERR, "pair_style crushable/contact needs 'newton on'");
   if (!comm->ghost_velocity)
     error->all(FLERR, "pair_style crushable/contact needs 'comm_modify vel yes'");
@@ -252,32 +255,28 @@ double PairCrushableContact::element_extent(int i) const
 }
 
 // The nodes of element j (local or ghost; the images nearest to it), their positions, and its free
-// faces now and before this step's conversions (bit k: the face opposite node k has no element
-// across it, or one that is a particle now, or was one before). False when a node or a face
-// neighbour is not on this rank, with missing_node set if strict (an element just converted only
-// counts energy, and its orphan nodes may be gone).
-bool PairCrushableContact::element_nodes(int j, int node[4], Eigen::Vector3d xn[4], unsigned &free_faces,
-                                         unsigned &old_faces, bool strict)
+// faces (bit k: the face opposite node k has no element across it, or one that became a particle).
+// False when a node or a face neighbour is not on this rank, with missing_node set.
+bool PairCrushableContact::element_nodes(int j, int node[4], Eigen::Vector3d xn[4], unsigned &free_faces)
 {
   double **x = atom->x;
   const int *tags = atom->iarray[nodes_index][j];
   const int *across = atom->iarray[faces_index][j];
-  free_faces = old_faces = 0;
+  free_faces = 0;
   for (int k = 0; k < 4; ++k) {
     const int m = atom->map(tags[k]);
     if (m < 0) {
-      if (strict) missing_node = tags[k];
+      missing_node = tags[k];
       return false;
     }
     node[k] = domain->closest_image(j, m);
     xn[k] = Eigen::Vector3d(x[node[k]][0], x[node[k]][1], x[node[k]][2]);
     const int n = across[k] > 0 ? atom->map(across[k]) : -1;
     if (across[k] > 0 && n < 0) {
-      if (strict) missing_node = across[k];
+      missing_node = across[k];
       return false;
     }
     if (n < 0 || (atom->mask[n] & particles_bit)) free_faces |= 1u << k;
-    if (n < 0 || ((atom->mask[n] & particles_bit) && !fresh[n])) old_faces |= 1u << k;
   }
   return true;
 }
@@ -361,10 +360,8 @@ void PairCrushableContact::set_contact_radii()
           if (sc.found) r = std::min(r, sc.s);
           continue;
         }
-        // not towards a newly exposed element, nor into the surface this step's conversions
-        // removed (the energy they release is counted against it, at this radius)
+        // not towards a newly exposed element
         if (sc.found) gap = std::min(gap, sc.fresh_element ? 0.0 : sc.s - radius[i]);
-        if (sc.changed && sc.found_before) gap = std::min(gap, sc.s_before - radius[i]);
       }
     }
     if (!new_i) r = gap > 0.0 ? std::min(atom->radius[i], radius[i] + 0.5 * gap) : radius[i];
@@ -417,79 +414,100 @@ void PairCrushableContact::add_force(int i, const double *fi)
   }
 }
 
-// Element j's nodes, positions and free faces now and before this step's conversions, found once a
-// step (element_nodes) for all the particles near it. Null when a node or face neighbour is not on
-// this rank (missing_node set if strict).
-const PairCrushableContact::ElementGeometry *PairCrushableContact::element_geometry(int j, bool strict)
+// Element j's nodes, positions and free faces, found once a step (element_nodes) for all the
+// particles near it. Null when a node or face neighbour is not on this rank (missing_node set).
+const PairCrushableContact::ElementGeometry *PairCrushableContact::element_geometry(int j)
 {
   if (geometry_slot[j] < 0) {
     geometry_slot[j] = static_cast<int>(geometry.size());
     geometry.emplace_back();
     ElementGeometry &g = geometry.back();
-    const int saved = missing_node;
-    g.ok = element_nodes(j, g.node, g.xn, g.faces, g.old_faces, true);
-    g.missing = missing_node;
-    missing_node = saved;
+    g.ok = element_nodes(j, g.node, g.xn, g.faces);
   }
   const ElementGeometry &g = geometry[geometry_slot[j]];
-  if (!g.ok && strict) missing_node = g.missing;
   return g.ok ? &g : nullptr;
 }
 
-// Particle ii of the lists against the free surface of each body near it (contacts[ii nbodies + b]):
-// the free faces of the surface elements within reach; and where this step's conversions changed
-// it, the surface before them (with the elements just converted, without the faces they exposed).
-// None of it depends on the contact radius: set_contact_radii and the forces share it.
+// Particle ii of the surface lists against the free surface of each body near it
+// (contacts[ii nbodies + b]): the free faces of the surface elements within reach. None of it
+// depends on the contact radius: set_contact_radii and the forces share it.
 void PairCrushableContact::find_surface_contacts(int ii)
 {
   double **x = atom->x;
   const int i = surface_lists.atom(ii);
   const Eigen::Vector3d c(x[i][0], x[i][1], x[i][2]);
   surface.resize(nbodies);
-  before.resize(nbodies);
-  changed.assign(nbodies, 0);
-  for (int b = 0; b < nbodies; ++b) {
-    surface[b].reset(c);
-    before[b].reset(c);
-  }
+  for (int b = 0; b < nbodies; ++b) surface[b].reset(c);
   offered.clear();
   const double skin = neighbor->skin;
   const int *jlist = surface_lists.neighbours(ii);
   for (int jj = 0; jj < surface_lists.count(ii); ++jj) {
     const int j = jlist[jj];
-    const bool converted = fresh[j] && (atom->mask[j] & particles_bit);
-    if (!converted && (!(atom->mask[j] & elements_bit) || !in_contact_set(i, j))) continue;
+    if (!(atom->mask[j] & elements_bit) || !in_contact_set(i, j)) continue;    // j a particle now
     const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
     const double reach = atom->radius[i] + extent[j] + skin;
-    if (!converted && dx * dx + dy * dy + dz * dz >= reach * reach) continue;    // out of reach of its faces
-    const ElementGeometry *g = element_geometry(j, !converted);
-    if (!g) continue;
-    const unsigned faces = converted ? 0u : g->faces;    // a converted element has none now
-    const unsigned old_faces = update->setupflag != 0 ? faces : g->old_faces;
-    if (faces == 0 && old_faces == 0) continue;
-    const int id = static_cast<int>(offered.size());
+    if (dx * dx + dy * dy + dz * dz >= reach * reach) continue;    // out of reach of its faces
+    const ElementGeometry *g = element_geometry(j);
+    if (!g || g->faces == 0) continue;
+    surface[body(j)].offer(g->xn, g->faces, static_cast<int>(offered.size()));
     offered.push_back(j);
-    const int b = body(j);
-    if (faces) surface[b].offer(g->xn, faces, id);
-    if (old_faces) before[b].offer(g->xn, old_faces, id);
-    if (old_faces != faces) changed[b] = 1;
   }
   for (int b = 0; b < nbodies; ++b) {
     SurfaceContact &sc = contacts[ii * nbodies + b];
     sc = SurfaceContact();
-    sc.changed = changed[b];
-    if ((sc.found_before = before[b].found())) sc.s_before = before[b].s();
     if (!(sc.found = surface[b].found())) continue;
     const int j = offered[surface[b].element()];
     sc.s = surface[b].s();
     sc.n = surface[b].n();
     sc.fresh_element = fresh[j];
-    const ElementGeometry *g = element_geometry(j, true);
+    const ElementGeometry *g = element_geometry(j);
     for (int k = 0; k < 4; ++k) {
       sc.w[k] = surface[b].weights()[k];
       sc.node[k] = g->node[k];
     }
   }
+}
+
+// Particle ii's contact energy on the bodies' surfaces, at its contact radius.
+double PairCrushableContact::surface_energy_of(int ii) const
+{
+  const int i = surface_lists.atom(ii);
+  double u = 0.0;
+  for (int b = 0; b < nbodies; ++b) {
+    const SurfaceContact &sc = contacts[ii * nbodies + b];
+    u += surface_energy_at(i, b, sc.found, sc.s);
+  }
+  return u;
+}
+
+// The step's conversions are done (fix crushable/tet, at the end of the step, all ranks): each
+// particle near a converted element or a newly exposed one releases the contact energy it held at
+// this step's force computation (stored then, at these positions) less what it holds against the
+// changed surface (negative when a newly exposed face is nearer: contact made). Exact: nothing has
+// moved since the forces.
+void PairCrushableContact::conversions_done()
+{
+  if (radius.empty()) return;    // no force computation yet this run
+  gather_radii();
+  const int nall = atom->nlocal + atom->nghost;
+  fresh.resize(nall);
+  for (int i = 0; i < nall; ++i) fresh[i] = radius[i] == FixCrushableTet::kNewParticle;
+  update_lists();
+  geometry_slot.assign(nall, -1);
+  geometry.clear();
+  contacts.resize(static_cast<std::size_t>(surface_lists.inum()) * nbodies);
+  double released = 0.0;
+  for (int ii = 0; ii < surface_lists.inum(); ++ii) {
+    const int i = surface_lists.atom(ii);
+    if (fresh[i]) continue;
+    const int *jlist = surface_lists.neighbours(ii);
+    bool changed = false;
+    for (int jj = 0; jj < surface_lists.count(ii) && !changed; ++jj) changed = fresh[jlist[jj]];
+    if (!changed) continue;
+    find_surface_contacts(ii);
+    released += elements->surface_contact_energy(i) - surface_energy_of(ii);
+  }
+  elements->add_conversion_energy(released);
 }
 
 // Particle i against the free surface of each body: one contact per body, at the nearest point of
@@ -501,13 +519,9 @@ void PairCrushableContact::particle_on_surfaces(int ii, double *fi, double &dt_m
   double **v = atom->v, **f = atom->f;
   const int i = surface_lists.atom(ii);
   const double skin = neighbor->skin;
-  double u_total = 0.0;
-  bool affected = false;
   for (int b = 0; b < nbodies; ++b) {
     const SurfaceContact &sc = contacts[ii * nbodies + b];
     const double u = surface_energy_at(i, b, sc.found, sc.s);
-    u_total += u;
-    if (sc.changed && surface_energy_at(i, b, sc.found_before, sc.s_before) != u) affected = true;
     if (!sc.found) continue;
     const double s_ = sc.s;
     const Eigen::Vector3d &n = sc.n;
@@ -539,13 +553,8 @@ void PairCrushableContact::particle_on_surfaces(int ii, double *fi, double &dt_m
     const double stiffness = 2.0 * k0 * std::sqrt(delta);
     dt_min = std::min(dt_min, 2.0 * std::sqrt(0.5 * atom->rmass[i] / stiffness));
   }
-  // The step's conversions changed a surface this particle touches (its energy against the surface
-  // before them differs): they released what it held when they happened, at the end of the last
-  // step, at the positions of the last force computation (the energy stored then), less what it
-  // holds on the new surface (taken at this step's positions).
-  double &stored = elements->surface_contact_energy(i);
-  if (update->setupflag == 0 && affected && !fresh[i]) released_by_surface_change += stored - u_total;
-  stored = u_total;
+  // for conversions_done, should this step's conversions change the surface near it
+  elements->surface_contact_energy(i) = surface_energy_of(ii);
 }
 
 void PairCrushableContact::compute(int eflag, int vflag)
@@ -566,7 +575,7 @@ void PairCrushableContact::compute(int eflag, int vflag)
     set_contact_radii();
     gather_radii();
   }
-  released_by_surface_change = 0.0;
+
 
   double **x = atom->x, **v = atom->v;
   const double skin = neighbor->skin;
@@ -615,7 +624,6 @@ void PairCrushableContact::compute(int eflag, int vflag)
     }
     if (fi[0] != 0.0 || fi[1] != 0.0 || fi[2] != 0.0) add_force(i, fi);
   }
-  elements->add_conversion_energy(released_by_surface_change);
   elements->report_contact_time_step(dt_min);
   elements->report_contact_overlap(overlap);
   elements->report_contact_energy(potential);

@@ -14,6 +14,7 @@ PairStyle(crushable/contact,PairCrushableContact);
 #include "core/free_surface_distance.h"
 #include "crushable_neighbour_lists.h"
 #include "crushable_surface_lists.h"
+#include "fix_crushable_tet.h"
 #include "pair.h"
 
 #include <Eigen/Core>
@@ -24,9 +25,8 @@ PairStyle(crushable/contact,PairCrushableContact);
 
 namespace LAMMPS_NS {
 
-class FixCrushableTet;
 
-class PairCrushableContact : public Pair {
+class PairCrushableContact : public Pair, public CrushableConversionListener {
  public:
   PairCrushableContact(class LAMMPS *);
   ~PairCrushableContact() override;
@@ -39,6 +39,7 @@ class PairCrushableContact : public Pair {
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
   double memory_usage() override;
+  void conversions_done() override;
 
  private:
   std::string fix_id;
@@ -57,7 +58,6 @@ class PairCrushableContact : public Pair {
   std::vector<double> surface_reach;            // their reaches, for those lists
   std::vector<char> is_query, is_target;
 
-  double released_by_surface_change;    // contact energy the step's conversions released (< 0: made)
 
   void allocate();
   int nbodies;                     // bodies of crushable/read_mesh (= the node types)
@@ -68,35 +68,33 @@ class PairCrushableContact : public Pair {
   double surface_energy(int i, int b, double delta) const;
   int element_type(int b) const;    // atom type of body b's elements
   double element_extent(int i) const;
-  bool element_nodes(int j, int node[4], Eigen::Vector3d x[4], unsigned &free_faces, unsigned &old_faces,
-                     bool strict);
+  bool element_nodes(int j, int node[4], Eigen::Vector3d x[4], unsigned &free_faces);
   double surface_energy_at(int i, int b, bool found, double s) const;
   void particle_on_surfaces(int ii, double *fi, double &dt_min, double &overlap, double &potential);
-  // an element's nodes, their positions, its free faces now and before this step's conversions
+  // an element's nodes, their positions, its free faces
   struct ElementGeometry {
     bool ok;
-    int missing;
     int node[4];
     Eigen::Vector3d xn[4];
-    unsigned faces, old_faces;
+    unsigned faces;
   };
   std::vector<int> geometry_slot;           // per atom: index into geometry, -1: not yet this step
   std::vector<ElementGeometry> geometry;
-  const ElementGeometry *element_geometry(int j, bool strict);
+  const ElementGeometry *element_geometry(int j);
   // a particle's contact with one body's free surface this step: signed distance, its gradient,
-  // the nearest point's weights on its element's nodes; and the surface before the conversions
+  // the nearest point's weights on its element's nodes
   struct SurfaceContact {
-    bool found = false, changed = false, found_before = false, fresh_element = false;
-    double s = 0.0, s_before = 0.0;
+    bool found = false, fresh_element = false;
+    double s = 0.0;
     Eigen::Vector3d n = Eigen::Vector3d::Zero();
     double w[4] = {0, 0, 0, 0};
     int node[4] = {0, 0, 0, 0};
   };
   std::vector<SurfaceContact> contacts;    // per list entry ii and body: ii * nbodies + b
   void find_surface_contacts(int ii);
+  double surface_energy_of(int ii) const;
   std::vector<int> offered;                // scratch: the elements offered to the surfaces
-  std::vector<crushable::FreeSurfaceDistance> surface, before;
-  std::vector<char> changed;
+  std::vector<crushable::FreeSurfaceDistance> surface;
   bool in_contact_set(int i, int j) const;
   void gather_radii();
   void update_lists();

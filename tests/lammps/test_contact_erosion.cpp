@@ -216,12 +216,15 @@ TEST_F(ContactErosion, ElasticSphereOnPlateFollowsHertz)
 TEST_F(ContactErosion, ProjectileThroughThinConcretePlate)
 {
   // tungsten sphere (r = 2.5 mm) at 1000 m/s into a 4 mm SAC-7 plate: contact, erosion and particles
-  // (SPH within a body, pinballs between bodies) together; no NaN, no lost atom (LAMMPS stops on one), mass and momentum conserved exactly, and
-  // the energy balance (kinetic + internal + contact + removed by conversions) bounded
+  // (SPH within a body; the particles against the bodies' faces, pinballs between the bodies)
+  // together; no NaN, no lost atom (LAMMPS stops on one), mass and momentum conserved exactly, and
+  // the energy balance (kinetic + internal + contact + removed by conversions) closed. The raw SPH
+  // gradient (correction no) is conjugate to the SPH forces, so what is left of the balance error
+  // is the contact's and the conversions' (7e-5 measured; 4.6e-3 with the corrected gradient)
   run_lines(set_up(kProjectilePlate, 0.006));
   command("fix tet crushable_elements crushable/tet material plate " + kSAC7 + " material ball " + kTungsten +
           " dt/safety 0.5");
-  command("pair_style hybrid/overlay crushable/contact tet crushable/sph tet");
+  command("pair_style hybrid/overlay crushable/contact tet crushable/sph tet correction no");
   command("pair_coeff * * crushable/contact 40e9");
   command("pair_coeff * * crushable/sph");
   command("neighbor 0.0002 bin");
@@ -248,7 +251,7 @@ TEST_F(ContactErosion, ProjectileThroughThinConcretePlate)
   const double balance = equal_variable("c_e[4]");
   std::printf("[ perforate] %g particles, ball at %.1f m/s, balance error %.2e, removed by conversions %.3f J, "
               "largest overlap %.3f r\n", equal_variable("f_tet[10]"), vx, balance, equal_variable("c_e[10]"), overlap);
-  EXPECT_LT(std::fabs(balance), 5e-3);
+  EXPECT_LT(std::fabs(balance), 1e-3);
 }
 
 // An affine velocity v = A (x - c) on a steel cube; erosion 'now' turns every element into a particle
