@@ -232,8 +232,8 @@ void PairCrushableContact::gather_radii()
   comm->forward_comm(this);
 }
 
-// Distance of local element (or just converted particle) i's farthest node from their centroid, 0
-// if a node is not on this rank.
+// Distance of element (or just converted particle) i's farthest node from their centroid (local
+// or ghost), 0 if a node is not on this rank.
 double PairCrushableContact::element_extent(int i) const
 {
   double **x = atom->x;
@@ -290,6 +290,12 @@ void PairCrushableContact::update_lists()
   for (int i = 0; i < nall; ++i)
     list_reach[i] = (atom->mask[i] & (elements_bit | particles_bit)) && atom->radius[i] > 0.0 ? atom->radius[i] : -1.0;
   lists.update(lmp, list_reach);
+  update_surface_lists();
+}
+
+void PairCrushableContact::update_surface_lists()
+{
+  const int nall = atom->nlocal + atom->nghost;
 
   // particles (queries) against surface elements (targets); an element's reach covers its nodes
   // (a particle touches its faces), with a skin for its deformation until the next build (each
@@ -487,12 +493,20 @@ double PairCrushableContact::surface_energy_of(int ii) const
 // moved since the forces.
 void PairCrushableContact::conversions_done()
 {
-  if (radius.empty()) return;    // no force computation yet this run
-  gather_radii();
   const int nall = atom->nlocal + atom->nghost;
-  fresh.resize(nall);
-  for (int i = 0; i < nall; ++i) fresh[i] = radius[i] == FixCrushableTet::kNewParticle;
-  update_lists();
+  if (static_cast<int>(mask_at_forces.size()) != nall) return;    // no force computation yet
+  // what the conversions changed, on the ghosts too (the fix has sent their flags): particles that
+  // were elements at the forces, elements that were not on the surface; their extents, the lists
+  fresh.assign(nall, 0);
+  for (int i = 0; i < nall; ++i) {
+    const int now = atom->mask[i], then = mask_at_forces[i];
+    const bool converted = (now & particles_bit) && !(then & particles_bit);
+    const bool exposed = (now & elements_bit) && (now & surface_bit) && !(then & surface_bit);
+    if (!converted && !exposed) continue;
+    fresh[i] = 1;
+    extent[i] = element_extent(i);
+  }
+  update_surface_lists();
   geometry_slot.assign(nall, -1);
   geometry.clear();
   contacts.resize(static_cast<std::size_t>(surface_lists.inum()) * nbodies);
@@ -566,6 +580,7 @@ void PairCrushableContact::compute(int eflag, int vflag)
   fresh.resize(nall);
   for (int i = 0; i < nall; ++i) fresh[i] = radius[i] == FixCrushableTet::kNewParticle;
   update_lists();
+  mask_at_forces.assign(atom->mask, atom->mask + nall);
   // the particles' surfaces, with each element's geometry found once
   geometry_slot.assign(nall, -1);
   geometry.clear();

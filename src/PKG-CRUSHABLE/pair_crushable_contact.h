@@ -98,6 +98,8 @@ class PairCrushableContact : public Pair, public CrushableConversionListener {
   bool in_contact_set(int i, int j) const;
   void gather_radii();
   void update_lists();
+  void update_surface_lists();
+  std::vector<int> mask_at_forces;    // the atoms' masks at this step's forces (for conversions_done)
   void set_contact_radii();
   void add_force(int i, const double *fi);
 };
