@@ -371,7 +371,11 @@ void PairCrushableContact::set_contact_radii()
       }
     }
     if (!new_i) r = gap > 0.0 ? std::min(atom->radius[i], radius[i] + 0.5 * gap) : radius[i];
-    elements->contact_radius(i) = std::max(0.0, r);
+    // a particle made with its centre inside a body (the pinballs of two bodies in a hard impact
+    // interpenetrate, and an element there converts) starts at a negative contact radius, its
+    // clearance, so that it touches that body only deeper than it is; down to minus its radius,
+    // where the surface's energy starts (surface_energy_at)
+    elements->contact_radius(i) = particle_i ? std::max(-atom->radius[i], r) : r;
   }
   elements->add_conversion_energy(released);
 }
