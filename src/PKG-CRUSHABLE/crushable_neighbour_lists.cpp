@@ -90,7 +90,7 @@ void CrushableNeighbourLists::add(LAMMPS *lmp, const std::vector<double> &reach,
   make_atom_lists(static_cast<int>(listed.size()));
 }
 
-void CrushableNeighbourLists::gather_positions(LAMMPS *lmp)
+void LAMMPS_NS::gather_atom_positions(LAMMPS *lmp, const std::vector<int> &atoms, std::vector<Eigen::Vector3d> &x)
 {
   double **ax = lmp->atom->x;
   x.resize(atoms.size());
@@ -98,6 +98,11 @@ void CrushableNeighbourLists::gather_positions(LAMMPS *lmp)
     const int i = atoms[p];
     x[p] = Eigen::Vector3d(ax[i][0], ax[i][1], ax[i][2]);
   }
+}
+
+void CrushableNeighbourLists::gather_positions(LAMMPS *lmp)
+{
+  gather_atom_positions(lmp, atoms, x);
 }
 
 // ilist (the owned points, in point order) and each one's neighbours as atom indices

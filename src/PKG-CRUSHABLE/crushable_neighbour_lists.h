@@ -19,6 +19,9 @@
 namespace LAMMPS_NS {
 class LAMMPS;
 
+// The positions of the atoms of `atoms` (indices), into x.
+void gather_atom_positions(LAMMPS *lmp, const std::vector<int> &atoms, std::vector<Eigen::Vector3d> &x);
+
 class CrushableNeighbourLists {
  public:
   // Lists of the local atoms i with reach[i] >= 0 (others: reach < 0, left out) over local and ghost

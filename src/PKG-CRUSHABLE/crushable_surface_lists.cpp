@@ -1,5 +1,7 @@
 #include "crushable_surface_lists.h"
 
+#include "crushable_neighbour_lists.h"
+
 #include "atom.h"
 #include "error.h"
 #include "lammps.h"
@@ -100,12 +102,7 @@ void CrushableSurfaceLists::build(LAMMPS *lmp, const std::vector<double> &reach,
 
 void CrushableSurfaceLists::gather_positions(LAMMPS *lmp)
 {
-  double **ax = lmp->atom->x;
-  x.resize(atoms.size());
-  for (std::size_t p = 0; p < atoms.size(); ++p) {
-    const int i = atoms[p];
-    x[p] = Eigen::Vector3d(ax[i][0], ax[i][1], ax[i][2]);
-  }
+  gather_atom_positions(lmp, atoms, x);
 }
 
 void CrushableSurfaceLists::make_atom_lists(int nall)

@@ -19,7 +19,6 @@ PairStyle(crushable/contact,PairCrushableContact);
 
 #include <Eigen/Core>
 
-#include <limits>
 #include <string>
 #include <vector>
 

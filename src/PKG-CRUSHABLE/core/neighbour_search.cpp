@@ -112,6 +112,29 @@ struct Level {
   }
 };
 
+// The points p with include(p) sorted into levels of reach, a factor of two apart below the largest,
+// and binned; level_of[p] is p's level (-1: left out).
+template <class Include>
+void make_levels(const std::vector<Eigen::Vector3d> &x, const std::vector<double> &reach, double skin,
+                 Include include, Level (&levels)[kLevels], std::vector<int> &level_of)
+{
+  const int np = static_cast<int>(x.size());
+  double rtop = 0.0;
+  for (int p = 0; p < np; ++p)
+    if (include(p)) rtop = std::max(rtop, reach[p]);
+  level_of.assign(np, -1);
+  for (int p = 0; p < np; ++p) {
+    if (!include(p)) continue;
+    int k = kLevels - 1;
+    if (reach[p] > 0.0) k = std::min(kLevels - 1, static_cast<int>(std::floor(std::log2(rtop / reach[p]))));
+    level_of[p] = k;
+    levels[k].points.push_back(p);
+    levels[k].rmax = std::max(levels[k].rmax, reach[p]);
+  }
+  for (auto &level : levels)
+    if (!level.points.empty()) level.bin(x, skin);
+}
+
 }    // namespace
 
 void NeighbourSearch::check(const std::vector<Eigen::Vector3d> &x, const std::vector<double> &reach,
@@ -130,19 +153,9 @@ void NeighbourSearch::build(const std::vector<Eigen::Vector3d> &x, const std::ve
 {
   check(x, reach, owned, skin);
   const int np = static_cast<int>(x.size());
-  double rtop = 0.0;
-  for (double r : reach) rtop = std::max(rtop, r);
-  std::vector<int> level_of(np);
+  std::vector<int> level_of;
   Level levels[kLevels];
-  for (int p = 0; p < np; ++p) {
-    int k = kLevels - 1;
-    if (reach[p] > 0.0) k = std::min(kLevels - 1, static_cast<int>(std::floor(std::log2(rtop / reach[p]))));
-    level_of[p] = k;
-    levels[k].points.push_back(p);
-    levels[k].rmax = std::max(levels[k].rmax, reach[p]);
-  }
-  for (auto &level : levels)
-    if (!level.points.empty()) level.bin(x, skin);
+  make_levels(x, reach, skin, [](int) { return true; }, levels, level_of);
 
   // every pair once, from the point of the larger reach's level (within a level, from the lower
   // index); kept for each side that is owned
@@ -194,19 +207,9 @@ void NeighbourSearch::build_bipartite(const std::vector<Eigen::Vector3d> &x, con
   if (query.size() != x.size() || target.size() != x.size())
     throw std::invalid_argument("neighbour search: query or target flags differ in size from the positions");
   const int np = static_cast<int>(x.size());
-  double rtop = 0.0;
-  for (int p = 0; p < np; ++p)
-    if (target[p]) rtop = std::max(rtop, reach[p]);
+  std::vector<int> level_of;
   Level levels[kLevels];
-  for (int p = 0; p < np; ++p) {
-    if (!target[p]) continue;
-    int k = kLevels - 1;
-    if (reach[p] > 0.0) k = std::min(kLevels - 1, static_cast<int>(std::floor(std::log2(rtop / reach[p]))));
-    levels[k].points.push_back(p);
-    levels[k].rmax = std::max(levels[k].rmax, reach[p]);
-  }
-  for (auto &level : levels)
-    if (!level.points.empty()) level.bin(x, skin);
+  make_levels(x, reach, skin, [&](int p) { return target[p] != 0; }, levels, level_of);
   found.clear();
   for (int p = 0; p < np; ++p) {
     if (!query[p] || !owned[p]) continue;
