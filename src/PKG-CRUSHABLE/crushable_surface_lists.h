@@ -4,8 +4,8 @@
    of core/neighbour_search.h (only the targets are binned, and no element - element pair is ever
    looked at; before the first particle there is nothing to search). Rebuilt after every
    reneighbouring of LAMMPS, extended between them: new particles and newly exposed elements join,
-   and an element that became a particle gets a list of its own while staying in the others' lists
-   until the next build (the surface before this step's conversions still holds it).
+   and an element that became a particle gets a list of its own (it stays in the others' lists
+   until the next build; the pair passes over it there).
 ------------------------------------------------------------------------- */
 #ifndef LMP_CRUSHABLE_SURFACE_LISTS_H
 #define LMP_CRUSHABLE_SURFACE_LISTS_H

@@ -204,7 +204,6 @@ void PairCrushableContact::gather_radii()
   for (int i = 0; i < atom->nlocal; ++i) {
     if (atom->mask[i] & particles_bit) {
       radius[i] = elements->contact_radius(i);
-      if (radius[i] == FixCrushableTet::kNewParticle) extent[i] = element_extent(i);
     } else if ((atom->mask[i] & elements_bit) && (atom->mask[i] & surface_bit)) {
       radius[i] = elements->contact_radius(i);
       const int *tags = atom->iarray[nodes_index][i];
@@ -232,8 +231,8 @@ void PairCrushableContact::gather_radii()
   comm->forward_comm(this);
 }
 
-// Distance of element (or just converted particle) i's farthest node from their centroid (local
-// or ghost), 0 if a node is not on this rank.
+// Distance of element i's farthest node from their centroid (local or ghost), 0 if a node is not
+// on this rank.
 double PairCrushableContact::element_extent(int i) const
 {
   double **x = atom->x;
@@ -301,8 +300,7 @@ void PairCrushableContact::update_surface_lists()
   // (a particle touches its faces), with a skin for its deformation until the next build (each
   // node and its centroid move less than half a skin before LAMMPS reneighbours, so the extent
   // grows by less than a skin). A listed atom keeps the reach it was listed with, or every step's
-  // deformation would rebuild the lists. A particle just made from an element stays a target for
-  // this step (the surface before the conversion holds it).
+  // deformation would rebuild the lists.
   const double skin = neighbor->skin;
   const bool renumbered = surface_lists.stale(lmp);
   surface_reach.assign(nall, -1.0);
@@ -314,7 +312,7 @@ void PairCrushableContact::update_surface_lists()
     const bool particle = mask & particles_bit, surface = (mask & elements_bit) && (mask & surface_bit);
     if (!particle && !surface) continue;
     is_query[i] = particle;
-    is_target[i] = surface || (particle && fresh[i]);
+    is_target[i] = surface;
     const double listed = renumbered ? -1.0 : surface_lists.listed_reach(i);
     double want = atom->radius[i];
     if (is_target[i]) want = std::max(want, extent[i] + skin);
@@ -500,15 +498,14 @@ void PairCrushableContact::conversions_done()
   const int nall = atom->nlocal + atom->nghost;
   if (static_cast<int>(mask_at_forces.size()) != nall) return;    // no force computation yet
   // what the conversions changed, on the ghosts too (the fix has sent their flags): particles that
-  // were elements at the forces, elements that were not on the surface; their extents, the lists
+  // were elements at the forces, elements that were not on the surface (their extents, for the lists)
   fresh.assign(nall, 0);
   for (int i = 0; i < nall; ++i) {
     const int now = atom->mask[i], then = mask_at_forces[i];
     const bool converted = (now & particles_bit) && !(then & particles_bit);
     const bool exposed = (now & elements_bit) && (now & surface_bit) && !(then & surface_bit);
-    if (!converted && !exposed) continue;
-    fresh[i] = 1;
-    extent[i] = element_extent(i);
+    fresh[i] = converted || exposed;
+    if (exposed) extent[i] = element_extent(i);
   }
   update_surface_lists();
   geometry_slot.assign(nall, -1);
