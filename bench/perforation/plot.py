@@ -64,12 +64,16 @@ def main():
     a.set_ylabel("|relative error| against the experiment")
     a.set_title("against experiment (Table 3); labels: elements or particles, dt factor", fontsize=9)
     a.legend(fontsize=6, ncol=len(methods))
-    b.set_xscale("log")
-    b.set_yscale("log")
+    if len(rows) > len(methods):    # some method has more than its finest run: log axes have data
+        b.set_xscale("log")
+        b.set_yscale("log")
+    else:
+        b.text(0.5, 0.5, "one run per method: nothing to compare", ha="center", transform=b.transAxes)
     b.set_xlabel("loop time x ranks (core-s)")
     b.set_ylabel("|relative difference| from the method's finest run")
     b.set_title("against each method's finest run", fontsize=9)
-    b.legend(fontsize=6)
+    if len(rows) > len(methods):
+        b.legend(fontsize=6)
     fig.tight_layout()
     fig.savefig(sys.argv[2], dpi=120)
 
