@@ -52,6 +52,7 @@ add_executable(test_core
   core/test_tet_adjacency.cpp
   core/test_tet_element.cpp
   core/test_free_surface_distance.cpp
+  core/test_spatial_order.cpp
   core/test_vtu_writer.cpp
 )
 target_link_libraries(test_core PRIVATE crushable_core GTest::gmock GTest::gtest GTest::gtest_main)

@@ -22,6 +22,7 @@ add_library(crushable_core STATIC
   core/tet_element.cpp
   core/tet_geometry.cpp
   core/free_surface_distance.cpp
+  core/spatial_order.cpp
   core/units.cpp
   core/vtu_writer.cpp
 )

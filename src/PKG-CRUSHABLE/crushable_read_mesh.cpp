@@ -14,6 +14,7 @@
 #include "crushable_mesh_arrays.h"
 
 #include "core/gmsh_mesh.h"
+#include "core/spatial_order.h"
 #include "core/tet_adjacency.h"
 #include "core/input_error.h"
 
@@ -223,12 +224,14 @@ void CrushableReadMesh::command(int narg, char **arg)
                table.tag.back(), ntets, file);
   const bigint natoms_before = atom->natoms;
   atom->nghost = 0;
-  for (bigint i = 0; i < nnodes; ++i) {
-    double xi[3] = {table.x[3 * i], table.x[3 * i + 1], table.x[3 * i + 2]};
-    if (table.body[i] < 0) continue;    // a node of no tetrahedron (a geometry point): no atom
+  auto in_subdomain = [&](const double *xi) {
     bool mine = true;
     for (int d = 0; d < 3; ++d) mine = mine && xi[d] >= sublo[d] && xi[d] < subhi[d];
-    if (!mine) continue;
+    return mine;
+  };
+  auto create_node = [&](bigint i) {
+    double xi[3] = {table.x[3 * i], table.x[3 * i + 1], table.x[3 * i + 2]};
+    if (!in_subdomain(xi)) return;
     const int body = table.body[i];
     atom->avec->create_atom(body + 1, xi);
     const int n = atom->nlocal - 1;
@@ -237,19 +240,19 @@ void CrushableReadMesh::command(int narg, char **arg)
     for (std::size_t f = 0; f < face_bit.size(); ++f)
       if (table.face_bits[i] & (1 << f)) atom->mask[n] |= face_bit[f];
     if (atom->radius_flag) atom->radius[n] = 0.0;    // nodes are points; dump image hides them
-  }
+  };
 
   // one element-carrier atom per tetrahedron, at its centroid, holding its node tags
   const tagint element_tag0 = tag_offset + (nnodes > 0 ? table.tag.back() : 0);
-  for (bigint e = 0; e < ntets; ++e) {
-    double c[3] = {0.0, 0.0, 0.0};
+  std::vector<double> centroid(3 * ntets, 0.0);
+  for (bigint e = 0; e < ntets; ++e)
     for (int k = 0; k < 4; ++k) {
       const long idx = node_index(table, table.tet_nodes[4 * e + k]);
-      for (int d = 0; d < 3; ++d) c[d] += 0.25 * table.x[3 * idx + d];
+      for (int d = 0; d < 3; ++d) centroid[3 * e + d] += 0.25 * table.x[3 * idx + d];
     }
-    bool mine = true;
-    for (int d = 0; d < 3; ++d) mine = mine && c[d] >= sublo[d] && c[d] < subhi[d];
-    if (!mine) continue;
+  auto create_element = [&](bigint e) {
+    double c[3] = {centroid[3 * e], centroid[3 * e + 1], centroid[3 * e + 2]};
+    if (!in_subdomain(c)) return;
     atom->avec->create_atom(nbodies + table.tet_body[e] + 1, c);
     const int n = atom->nlocal - 1;
     atom->tag[n] = element_tag0 + static_cast<tagint>(e) + 1;
@@ -268,6 +271,17 @@ void CrushableReadMesh::command(int narg, char **arg)
     if (atom->radius_flag)
       atom->radius[n] = (atom->mask[n] & surface_bit) ? std::cbrt(3.0 * table.tet_volume[e] / (4.0 * MY_PI)) : 0.0;
     if (atom->rmass_flag) atom->rmass[n] = 0.0;    // the element's mass lives on its nodes
+  };
+
+  // nodes and carriers interleaved along a Morton curve (core/spatial_order.h): an element's
+  // nodes then lie near it in the per-atom arrays; the IDs stay those of the file. A node of no
+  // tetrahedron (a geometry point) gets no atom.
+  std::vector<double> points(table.x);
+  points.insert(points.end(), centroid.begin(), centroid.end());
+  for (const std::size_t k : crushable::morton_order(points, lo, hi)) {
+    const auto item = static_cast<bigint>(k);
+    if (item >= nnodes) create_element(item - nnodes);
+    else if (table.body[item] >= 0) create_node(item);
   }
 
   bigint nlocal = atom->nlocal;

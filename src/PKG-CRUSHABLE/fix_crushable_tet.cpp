@@ -46,6 +46,8 @@ constexpr int kOutputColumns = 15;
 constexpr int kVectorSize = 11;
 // an element whose stable step is below this fraction of the mesh's typical one is warned about
 constexpr double kSliverFactor = 0.1;
+// how many elements ahead the element loop prefetches the nodes' data (prefetch_nodes)
+constexpr int kPrefetchAhead = 8;
 
 // Positions and velocities of the nodes j of an element.
 void gather(double **x, double **v, const int *j, std::array<Vec3d, 4> &X, std::array<Vec3d, 4> &V)
@@ -206,7 +208,7 @@ void FixCrushableTet::post_constructor()
 
 int FixCrushableTet::setmask()
 {
-  return PRE_REVERSE | END_OF_STEP | PRE_EXCHANGE;
+  return PRE_REVERSE | END_OF_STEP | PRE_EXCHANGE | POST_NEIGHBOR;
 }
 
 void FixCrushableTet::init()
@@ -313,6 +315,48 @@ void FixCrushableTet::initialise_states()
 // Index of the image of each node of carrier i closest to it; stops with a clear message when a
 // node is not known on this rank (the ghost cut-off is too small for the elements).
 bool FixCrushableTet::find_nodes(int i, int *j)
+{
+  refresh_node_index();
+  const auto &cached = node_index[i];
+  if (cached[0] < 0) return look_up_nodes(i, j);    // says which node is missing
+  for (int k = 0; k < 4; ++k) j[k] = cached[k];
+  return true;
+}
+
+void FixCrushableTet::setup_post_neighbor()
+{
+  node_index_nlocal = -1;
+}
+
+void FixCrushableTet::post_neighbor()
+{
+  node_index_nlocal = -1;
+}
+
+// Fills node_index when a neighbour build or a change of the local or ghost count made it stale.
+void FixCrushableTet::refresh_node_index()
+{
+  if (node_index_nlocal == atom->nlocal && node_index_nghost == atom->nghost) return;
+  node_index.resize(atom->nlocal);
+  for (int i = 0; i < atom->nlocal; ++i) {
+    auto &cached = node_index[i];
+    cached.fill(-1);
+    if (!(atom->mask[i] & elements_bit)) continue;
+    const int *tags = atom->iarray[nodes_index][i];
+    int j[4];
+    bool found = true;
+    for (int k = 0; k < 4 && found; ++k) {
+      const int m = atom->map(tags[k]);
+      found = m >= 0;
+      j[k] = found ? domain->closest_image(i, m) : -1;
+    }
+    if (found) std::copy(j, j + 4, cached.begin());
+  }
+  node_index_nlocal = atom->nlocal;
+  node_index_nghost = atom->nghost;
+}
+
+bool FixCrushableTet::look_up_nodes(int i, int *j)
 {
   const int *tags = atom->iarray[nodes_index][i];
   for (int k = 0; k < 4; ++k) {
@@ -578,7 +622,9 @@ void FixCrushableTet::element_loop(bool advance)
   dt_stable = std::numeric_limits<double>::infinity();
   eroded.clear();
   const bool erosion = advance && erosion_strain > 0.0;
+  refresh_node_index();
   for (int i = 0; i < atom->nlocal; ++i) {
+    if (i + kPrefetchAhead < atom->nlocal) prefetch_nodes(node_index[i + kPrefetchAhead]);
     int j[4];
     if (!element_nodes(i, j)) continue;
     std::array<Vec3d, 4> X, V;
@@ -668,6 +714,21 @@ void FixCrushableTet::element_loop(bool advance)
     write_output(i, mat.scalars(st), sigma, g.volume);
   }
   stop_if_failed();
+}
+
+// Asks the cache for the positions, velocities and forces of the nodes of an element a few ahead
+// in the element loop: they are scattered over the per-atom arrays, and the loop waited on them.
+// LAMMPS allocates x, v and f as one contiguous block each (Memory::create), so the address of node
+// j's data is &x[0][3 j] without loading the row pointer x[j].
+void FixCrushableTet::prefetch_nodes(const std::array<int, 4> &nodes) const
+{
+  double *x0 = atom->x[0], *v0 = atom->v[0], *f0 = atom->f[0];
+  for (const int j : nodes) {
+    if (j < 0) continue;
+    __builtin_prefetch(x0 + 3 * j);
+    __builtin_prefetch(v0 + 3 * j);
+    __builtin_prefetch(f0 + 3 * j, 1);
+  }
 }
 
 void FixCrushableTet::write_output(int i, const crushable::PointScalars &s, const Mat3 &sigma, double volume)

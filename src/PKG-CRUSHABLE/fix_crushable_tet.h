@@ -19,6 +19,7 @@ FixStyle(crushable/tet,FixCrushableTet);
 
 #include "fix.h"
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -56,6 +57,8 @@ class FixCrushableTet : public Fix {
   void pre_reverse(int, int) override;
   void end_of_step() override;
   void pre_exchange() override;
+  void setup_post_neighbor() override;
+  void post_neighbor() override;
   double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
@@ -209,6 +212,16 @@ class FixCrushableTet : public Fix {
   void element_loop(bool advance);
   void check_step_limit();
   bool find_nodes(int i, int *j);
+  // The nodes' atom indices of each local element, looked up once per reneighbouring: between two,
+  // LAMMPS keeps every local and ghost atom at its index (conversions only change masks), and the
+  // look-ups (atom->map, Domain::closest_image) took 12% of an element step. Refilled after every
+  // neighbour build ((setup_)post_neighbor: exchange, sorting and new ghosts move atoms) and when
+  // the local or ghost count has changed (pre_exchange's deletions, commands between runs).
+  std::vector<std::array<int, 4>> node_index;    // -1: not known on this rank
+  int node_index_nlocal = -1, node_index_nghost = -1;    // -1: to be refilled
+  void refresh_node_index();
+  bool look_up_nodes(int i, int *j);
+  void prefetch_nodes(const std::array<int, 4> &nodes) const;
   bool element_nodes(int i, int *j);    // an element of this fix, with its 4 nodes found
   // A rank that meets a bad element records why and goes on; then every rank stops together with
   // that message (error->one on one rank would leave the others waiting).

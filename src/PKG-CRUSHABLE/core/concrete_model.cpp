@@ -10,14 +10,12 @@ namespace {
 
 double macaulay(double x) { return x > 0.0 ? x : 0.0; }
 
-// theta_E below from c = (J^E)^(1/3), for callers that need c too (one cube root per pressure:
-// they took about 15% of an elastic update)
-double elastic_strain_of_cbrt(double c) { return 1.5 * (c * c - 1.0); }
-
-// Elastic volumetric strain theta_E = tr E^E (5) of a purely volumetric F^E with det F^E = J^E.
+// Elastic volumetric strain theta_E = tr E^E (5) of a purely volumetric F^E with det F^E = J^E,
+// from c = (J^E)^(1/3): callers take one cube root for all they need of J^E (cube roots took about
+// 15% of an elastic update).
 // CHOICE C1: the pressure sees only the volumetric part of F^E (elastic shape changes are small,
 // the paper's own assumption behind (58)).
-double volumetric_elastic_strain(double JE) { return elastic_strain_of_cbrt(std::cbrt(JE)); }
+double elastic_strain_of_cbrt(double c) { return 1.5 * (c * c - 1.0); }
 
 bool compacted(const ConcreteParameters &m, double phi) { return phi >= m.phi_L * (1.0 - 1e-12); }
 
@@ -47,29 +45,65 @@ Mat3 spin_rotation(const Mat3 &W, double dt)
   return Mat3::Identity() + (2.0 / (1.0 + a2)) * (A + A * A);
 }
 
-// Pressure (18) of the porous material, Cauchy pressure of a volumetric F^E (see concrete_pressure).
+// Pressure (18) of the porous material, Cauchy pressure of a volumetric F^E (see concrete_pressure),
+// from c = (J^E)^(1/3).
 // N10 (doc/concrete.md): the fully dense part is K1 x + K2 x^2 + K3 x^3 in the compression
 // x = -theta_E; as printed, -(K1 theta + K2 theta^2 + K3 theta^3), its K2 term changes sign and the
 // curve leaves the Hugoniot fit (59) by 42% at 7.6 GPa instead of agreeing within 1.5% to 20 GPa.
-double porous_pressure(const ConcreteParameters &m, double JE, double phi)
+double porous_pressure_of_cbrt(const ConcreteParameters &m, double c, double phi)
 {
-  const double c = std::cbrt(JE);
   const double x = -elastic_strain_of_cbrt(c);
   const double f = phi / m.phi_L;
   const double p_tilde = m.K_E * x * (1.0 - f) + (m.K_1 * x + m.K_2 * x * x + m.K_3 * x * x * x) * f;
   return p_tilde / c;
 }
 
+double porous_pressure(const ConcreteParameters &m, double JE, double phi)
+{
+  return porous_pressure_of_cbrt(m, std::cbrt(JE), phi);
+}
+
 // Tangent bulk modulus -J^E dp/dJ^E of porous_pressure, in closed form:
 // p = p~(x) J^(-1/3) with x = -(3/2)(J^(2/3) - 1), dx/dJ = -J^(-1/3).
-double porous_tangent(const ConcreteParameters &m, double JE, double phi)
+double porous_tangent_of_cbrt(const ConcreteParameters &m, double c, double phi)
 {
-  const double c = std::cbrt(JE);
   const double x = -elastic_strain_of_cbrt(c);
   const double f = phi / m.phi_L;
   const double p_tilde = m.K_E * x * (1.0 - f) + (m.K_1 * x + m.K_2 * x * x + m.K_3 * x * x * x) * f;
   const double dp_dx = m.K_E * (1.0 - f) + (m.K_1 + 2.0 * m.K_2 * x + 3.0 * m.K_3 * x * x) * f;
   return dp_dx * c + p_tilde / (3.0 * c);
+}
+
+double porous_tangent(const ConcreteParameters &m, double JE, double phi)
+{
+  return porous_tangent_of_cbrt(m, std::cbrt(JE), phi);
+}
+
+// Fully compacted (N6): the cubic of ref. [7] in mu_bar (59). With phi = phi_L,
+// mu_bar = (mu - phi_L)/(1 + phi_L) = 1/J^E - 1 exactly, since 1 + mu = (1 + phi)/J^E.
+double compacted_pressure(const ConcreteParameters &m, double JE)
+{
+  const double mb = 1.0 / JE - 1.0;
+  return m.K_1 * mb + m.K_2_hat * mb * mb + m.K_3 * mb * mb * mb;
+}
+
+// K_t = -J^E dp/dJ^E of compacted_pressure (dmu_bar/dJ = -1/J^2)
+double compacted_tangent(const ConcreteParameters &m, double JE)
+{
+  const double mb = 1.0 / JE - 1.0;
+  return (m.K_1 + 2.0 * m.K_2_hat * mb + 3.0 * m.K_3 * mb * mb) / JE;
+}
+
+// Pressure, tangent bulk modulus and theta_E of the state reached by a step, with one cube root
+// (they are what the end of every update needs).
+struct Volumetric {
+  double p, K_t, theta_E;
+};
+Volumetric volumetric_response(const ConcreteParameters &m, double JE, double phi)
+{
+  const double c = std::cbrt(JE);
+  if (compacted(m, phi)) return {compacted_pressure(m, JE), compacted_tangent(m, JE), elastic_strain_of_cbrt(c)};
+  return {porous_pressure_of_cbrt(m, c, phi), porous_tangent_of_cbrt(m, c, phi), elastic_strain_of_cbrt(c)};
 }
 
 // Porosity reached by a step whose trial elastic volume ratio is JE_trial, on the crush curve (N2):
@@ -79,31 +113,33 @@ double porous_tangent(const ConcreteParameters &m, double JE, double phi)
 // the material has locked (N6); the two differ by 0.2% there (doc/concrete.md).
 double crushed_porosity(const ConcreteParameters &m, double JE_trial, double phi_old)
 {
-  auto g = [&](double phi) {
-    const double JE = JE_trial * (1.0 + phi) / (1.0 + phi_old);
-    return porous_pressure(m, JE, phi) - crush_curve_pressure(m, phi);
+  // g(phi) = p - p_crush and dg/dphi = -K_t/(1 + phi) + dp/dphi at fixed J^E - sigma_0/alpha_hat,
+  // with one cube root for both (this Newton loop took most of the cube roots of a crushing step)
+  struct Residual {
+    double g, dg;
   };
-  // dg/dphi = -K_t/(1 + phi) + dp/dphi at fixed J^E - sigma_0/alpha_hat
-  auto dg = [&](double phi) {
+  auto residual = [&](double phi) {
     const double JE = JE_trial * (1.0 + phi) / (1.0 + phi_old);
-    const double x = -volumetric_elastic_strain(JE);
-    const double dp_dphi = (-m.K_E * x + m.K_1 * x + m.K_2 * x * x + m.K_3 * x * x * x) / (m.phi_L * std::cbrt(JE));
-    return -porous_tangent(m, JE, phi) / (1.0 + phi) + dp_dphi - m.sigma_0 / m.alpha_hat;
+    const double c = std::cbrt(JE);
+    const double x = -elastic_strain_of_cbrt(c);
+    const double dp_dphi = (-m.K_E * x + m.K_1 * x + m.K_2 * x * x + m.K_3 * x * x * x) / (m.phi_L * c);
+    return Residual{porous_pressure_of_cbrt(m, c, phi) - crush_curve_pressure(m, phi),
+                    -porous_tangent_of_cbrt(m, c, phi) / (1.0 + phi) + dp_dphi - m.sigma_0 / m.alpha_hat};
   };
   double a = phi_old, b = m.phi_L;
-  const double ga = g(a), gb = g(b);
-  if (gb >= 0.0) return m.phi_L;    // the step compacts the material fully: locked
-  if (ga <= 0.0) return phi_old;
+  const Residual ra = residual(a);
+  if (residual(b).g >= 0.0) return m.phi_L;    // the step compacts the material fully: locked
+  if (ra.g <= 0.0) return phi_old;
   // Newton from phi_old, kept inside the bracket [a, b] (g(a) > 0 > g(b)) by bisection
-  double phi = a, gphi = ga;
+  double phi = a;
+  Residual r = ra;
   for (int it = 0; it < 60; ++it) {
-    const double d = dg(phi);
-    double next = d < 0.0 ? phi - gphi / d : 0.5 * (a + b);
+    double next = r.dg < 0.0 ? phi - r.g / r.dg : 0.5 * (a + b);
     if (!(next > a && next < b)) next = 0.5 * (a + b);
     phi = next;
-    gphi = g(phi);
-    if (std::fabs(gphi) <= 1e-12 * m.p_L || b - a <= 1e-15) return phi;
-    if (gphi > 0.0) a = phi;
+    r = residual(phi);
+    if (std::fabs(r.g) <= 1e-12 * m.p_L || b - a <= 1e-15) return phi;
+    if (r.g > 0.0) a = phi;
     else b = phi;
   }
   return phi;
@@ -113,12 +149,7 @@ double crushed_porosity(const ConcreteParameters &m, double JE_trial, double phi
 
 double concrete_pressure(const ConcreteParameters &m, double JE, double phi)
 {
-  if (compacted(m, phi)) {
-    // N6: fully compacted, the cubic of ref. [7] in mu_bar (59). With phi = phi_L,
-    // mu_bar = (mu - phi_L)/(1 + phi_L) = 1/J^E - 1 exactly, since 1 + mu = (1 + phi)/J^E.
-    const double mb = 1.0 / JE - 1.0;
-    return m.K_1 * mb + m.K_2_hat * mb * mb + m.K_3 * mb * mb * mb;
-  }
+  if (compacted(m, phi)) return compacted_pressure(m, JE);    // N6
   // (18): intermediate-frame pressure p~; the Cauchy pressure of a volumetric F^E = J^(1/3) 1 is
   // p = p~ J^(2/3) / J = p~ J^(-1/3) (paper after (19): -3p = tr(J^-1 F^E S F^ET)).
   return porous_pressure(m, JE, phi);
@@ -127,11 +158,7 @@ double concrete_pressure(const ConcreteParameters &m, double JE, double phi)
 double concrete_tangent_bulk(const ConcreteParameters &m, double JE, double phi)
 {
   // K_t = -J^E dp/dJ^E of concrete_pressure, differentiated in closed form
-  if (compacted(m, phi)) {
-    const double mb = 1.0 / JE - 1.0;    // dmu_bar/dJ = -1/J^2
-    return (m.K_1 + 2.0 * m.K_2_hat * mb + 3.0 * m.K_3 * mb * mb) / JE;
-  }
-  return porous_tangent(m, JE, phi);
+  return compacted(m, phi) ? compacted_tangent(m, JE) : porous_tangent(m, JE, phi);
 }
 
 double crush_curve_pressure(const ConcreteParameters &m, double phi)
@@ -235,11 +262,12 @@ ConcreteUpdate concrete_update(const ConcreteParameters &m, const Mat3 &L, doubl
   const double lambda_rate = dlambda / dt;
   st.FE = exponential_update(L - lambda_rate * flow, dt) * st.FE * vol_factor;
   const double JE = st.FE.determinant();
+  const Volumetric vol = volumetric_response(m, JE, phi);
   st.phi = phi;
   st.D = D_new;
   st.lambda += dlambda;
   st.s = s;
-  st.p = concrete_pressure(m, JE, phi);
+  st.p = vol.p;
   st.p_peak_tension = std::min(st.p_peak_tension, p_new);
   if (st.failed) st.p = std::max(st.p, 0.0);
 
@@ -251,7 +279,7 @@ ConcreteUpdate concrete_update(const ConcreteParameters &m, const Mat3 &L, doubl
   const double dD_frag = macaulay(D_new - std::max(D_old, m.D_T));          // part past D_T
   out.damage_heat = (shear_energy * (D_new - D_old) + crack_energy * (D_new - D_old - dD_frag)) / JE;
   out.fracture_energy = crack_energy * dD_frag / JE;    // (28): goes to fragment expansion, not heat
-  const double th = volumetric_elastic_strain(JE);
+  const double th = vol.theta_E;
   const double W_el = bulk_of_15(m, th, phi) * th * th + (1.0 - D_new) * shear_energy;
   const double W_all = W_el - crack_energy * D_new;    // (14) with Gamma of (16)
   if (phi > phi_old) {
@@ -272,7 +300,7 @@ ConcreteUpdate concrete_update(const ConcreteParameters &m, const Mat3 &L, doubl
   }
 
   out.sigma = s - st.p * Mat3::Identity();
-  const double K_t = std::max(concrete_tangent_bulk(m, JE, phi), m.K_E);
+  const double K_t = std::max(vol.K_t, m.K_E);
   out.sound_speed = std::sqrt((K_t + 4.0 / 3.0 * m.G * (1.0 - D_new)) / rho);
   out.reliable = JE > 0.0 && std::isfinite(st.p) && std::isfinite(st.theta) && out.sigma.allFinite();
   return out;

@@ -13,43 +13,47 @@ namespace {
 
 // ---- clayton_concrete: ConcreteState <-> 30 doubles ----
 constexpr int kConcreteStateSize = 30;
+// where each part of ConcreteState lies in the packed doubles (FE and s column-major)
+enum ConcreteSlot {
+  kFE = 0, kDeviator = 9, kPressure = 18, kPorosity, kDamage, kPlasticStrain, kTemperature, kFailed,
+  kFragmentStart, kFragmentStrain, kFragmentRate, kFragmentSize, kPeakTension, kSpare
+};
+static_assert(kSpare == kConcreteStateSize - 1, "the slots fill the packed state");
 
 void pack(const ConcreteState &s, double *v)
 {
-  std::copy(s.FE.data(), s.FE.data() + 9, v);
-  std::copy(s.s.data(), s.s.data() + 9, v + 9);
-  double *r = v + 18;
-  r[0] = s.p;
-  r[1] = s.phi;
-  r[2] = s.D;
-  r[3] = s.lambda;
-  r[4] = s.theta;
-  r[5] = s.failed ? 1.0 : 0.0;
-  r[6] = s.t_F;
-  r[7] = s.eps_frag;
-  r[8] = s.eps_dot_frag;
-  r[9] = s.b;
-  r[10] = s.p_peak_tension;    // 0 in restart files of earlier versions: no tension yet
-  r[11] = 0.0;
+  std::copy(s.FE.data(), s.FE.data() + 9, v + kFE);
+  std::copy(s.s.data(), s.s.data() + 9, v + kDeviator);
+  v[kPressure] = s.p;
+  v[kPorosity] = s.phi;
+  v[kDamage] = s.D;
+  v[kPlasticStrain] = s.lambda;
+  v[kTemperature] = s.theta;
+  v[kFailed] = s.failed ? 1.0 : 0.0;
+  v[kFragmentStart] = s.t_F;
+  v[kFragmentStrain] = s.eps_frag;
+  v[kFragmentRate] = s.eps_dot_frag;
+  v[kFragmentSize] = s.b;
+  v[kPeakTension] = s.p_peak_tension;    // 0 in restart files of earlier versions: no tension yet
+  v[kSpare] = 0.0;
 }
 
 ConcreteState unpack_concrete(const double *v)
 {
   ConcreteState s;
-  std::copy(v, v + 9, s.FE.data());
-  std::copy(v + 9, v + 18, s.s.data());
-  const double *r = v + 18;
-  s.p = r[0];
-  s.phi = r[1];
-  s.D = r[2];
-  s.lambda = r[3];
-  s.theta = r[4];
-  s.failed = r[5] != 0.0;
-  s.t_F = r[6];
-  s.eps_frag = r[7];
-  s.eps_dot_frag = r[8];
-  s.b = r[9];
-  s.p_peak_tension = r[10];
+  std::copy(v + kFE, v + kFE + 9, s.FE.data());
+  std::copy(v + kDeviator, v + kDeviator + 9, s.s.data());
+  s.p = v[kPressure];
+  s.phi = v[kPorosity];
+  s.D = v[kDamage];
+  s.lambda = v[kPlasticStrain];
+  s.theta = v[kTemperature];
+  s.failed = v[kFailed] != 0.0;
+  s.t_F = v[kFragmentStart];
+  s.eps_frag = v[kFragmentStrain];
+  s.eps_dot_frag = v[kFragmentRate];
+  s.b = v[kFragmentSize];
+  s.p_peak_tension = v[kPeakTension];
   return s;
 }
 
@@ -81,25 +85,25 @@ class ConcreteMaterial : public ElementMaterial {
     r.reliable = u.reliable;
     return r;
   }
+  // stress and scalars read the packed state without unpacking it: they are called for every
+  // element every step (the old stress of the work, the per-atom output)
   Mat3 stress(const double *state) const override
   {
-    const ConcreteState s = unpack_concrete(state);
-    return s.s - s.p * Mat3::Identity();
+    return Eigen::Map<const Mat3>(state + kDeviator) - state[kPressure] * Mat3::Identity();
   }
-  PointScalars scalars(const double *state) const override
+  PointScalars scalars(const double *v) const override
   {
-    const ConcreteState s = unpack_concrete(state);
     PointScalars o;
-    o.pressure = s.p;
-    o.damage = s.D;
-    o.porosity = s.phi;
-    o.temperature = s.theta;
-    o.plastic_strain = s.lambda;
-    o.density = concrete_density(m_, s);
-    o.fragment_size = s.b;
-    o.fragmentation_rate = s.eps_dot_frag;
-    o.fragmentation_start = s.t_F;
-    o.failed = s.failed ? 1.0 : 0.0;
+    o.pressure = v[kPressure];
+    o.damage = v[kDamage];
+    o.porosity = v[kPorosity];
+    o.temperature = v[kTemperature];
+    o.plastic_strain = v[kPlasticStrain];
+    o.density = m_.rho_0 * (1.0 + v[kPorosity]) / Eigen::Map<const Mat3>(v + kFE).determinant();    // concrete_density
+    o.fragment_size = v[kFragmentSize];
+    o.fragmentation_rate = v[kFragmentRate];
+    o.fragmentation_start = v[kFragmentStart];
+    o.failed = v[kFailed];
     return o;
   }
   double sound_speed(const double *state) const override
@@ -117,7 +121,7 @@ class ConcreteMaterial : public ElementMaterial {
   }
   double conductivity() const override { return m_.kappa; }
   double specific_heat() const override { return m_.c_hat; }
-  void add_temperature(double *state, double dtheta) const override { state[18 + 4] += dtheta; }
+  void add_temperature(double *state, double dtheta) const override { state[kTemperature] += dtheta; }
 
  private:
   ConcreteParameters m_;

@@ -8,22 +8,25 @@ namespace crushable {
 TetGeometry tet_geometry(const std::array<Vec3d, 4> &x)
 {
   TetGeometry g;
-  Mat3 J;    // columns: edges from node 0
-  J.col(0) = x[1] - x[0];
-  J.col(1) = x[2] - x[0];
-  J.col(2) = x[3] - x[0];
-  const double detJ = J.determinant();
+  // edges from node 0, the columns of the Jacobian J; natural coordinates xi_a (a = 1..3) satisfy
+  // x - x0 = J xi, so grad xi_a = row a of J^-1 = (e_b x e_c) / det J over the cyclic (a, b, c)
+  const Vec3d e1 = x[1] - x[0], e2 = x[2] - x[0], e3 = x[3] - x[0];
+  const Vec3d c23 = e2.cross(e3), c31 = e3.cross(e1), c12 = e1.cross(e2);
+  const double detJ = e1.dot(c23);
   g.volume = detJ / 6.0;
-  for (auto &gr : g.grad) gr.setZero();
-  if (!(g.volume > 0.0)) return g;
-  // natural coordinates xi_a (a = 1..3) satisfy x - x0 = J xi, so grad xi_a = row a of J^-1
-  const Mat3 Jinv = J.inverse();
-  for (int a = 1; a < 4; ++a) g.grad[a] = Jinv.row(a - 1).transpose();
+  if (!(g.volume > 0.0)) {
+    for (auto &gr : g.grad) gr.setZero();
+    return g;
+  }
+  const double inv = 1.0 / detJ;
+  g.grad[1] = inv * c23;
+  g.grad[2] = inv * c31;
+  g.grad[3] = inv * c12;
   g.grad[0] = -(g.grad[1] + g.grad[2] + g.grad[3]);
   // altitude over face opposite node a is 1/|grad N_a|
-  double max_grad = 0.0;
-  for (const auto &gr : g.grad) max_grad = std::max(max_grad, gr.norm());
-  g.min_altitude = 1.0 / max_grad;
+  double max_grad2 = 0.0;    // one square root, not four (the same value: sqrt is monotone)
+  for (const auto &gr : g.grad) max_grad2 = std::max(max_grad2, gr.squaredNorm());
+  g.min_altitude = 1.0 / std::sqrt(max_grad2);
   return g;
 }
 
