@@ -50,6 +50,7 @@ add_executable(test_core
   core/test_parameter_file.cpp
   core/test_sph_kernel.cpp
   core/test_tet_adjacency.cpp
+  core/test_tensor.cpp
   core/test_tet_element.cpp
   core/test_free_surface_distance.cpp
   core/test_spatial_order.cpp
