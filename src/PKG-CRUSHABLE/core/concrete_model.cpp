@@ -94,14 +94,13 @@ double compacted_tangent(const ConcreteParameters &m, double JE)
   return (m.K_1 + 2.0 * m.K_2_hat * mb + 3.0 * m.K_3 * mb * mb) / JE;
 }
 
-// Pressure, tangent bulk modulus and theta_E of the state reached by a step, with one cube root
-// (they are what the end of every update needs).
+// Pressure, tangent bulk modulus and theta_E of the state reached by a step, from J^E and its cube
+// root c (they are what the end of every update needs).
 struct Volumetric {
   double p, K_t, theta_E;
 };
-Volumetric volumetric_response(const ConcreteParameters &m, double JE, double phi)
+Volumetric volumetric_response(const ConcreteParameters &m, double JE, double c, double phi)
 {
-  const double c = std::cbrt(JE);
   if (compacted(m, phi)) return {compacted_pressure(m, JE), compacted_tangent(m, JE), elastic_strain_of_cbrt(c)};
   return {porous_pressure_of_cbrt(m, c, phi), porous_tangent_of_cbrt(m, c, phi), elastic_strain_of_cbrt(c)};
 }
@@ -212,7 +211,8 @@ ConcreteUpdate concrete_update(const ConcreteParameters &m, const Mat3 &L, doubl
   const Mat3 expL = exponential_update(L, dt);
   const double JE_trial = (expL * st.FE).determinant();
   double phi = phi_old;
-  double p_trial = concrete_pressure(m, JE_trial, phi_old);
+  const double c_trial = std::cbrt(JE_trial);
+  double p_trial = compacted(m, phi_old) ? compacted_pressure(m, JE_trial) : porous_pressure_of_cbrt(m, c_trial, phi_old);
   if (!compacted(m, phi_old) && p_trial > crush_curve_pressure(m, phi_old))
     phi = crushed_porosity(m, JE_trial, phi_old);
   double vol_factor = 1.0;
@@ -229,7 +229,10 @@ ConcreteUpdate concrete_update(const ConcreteParameters &m, const Mat3 &L, doubl
   double dlambda = 0.0;
   Mat3 flow = Mat3::Zero();    // plastic flow direction, d(sigma_eq)/d(sigma)
   const double q = von_mises(s);
-  const double Y = st.failed ? 0.0 : hjc_flow_stress(m, p_new, D_old, eps_dot);
+  // below min(A (1 - D), S_max) sigma_0 (20) cannot yield under compression (the B term and the
+  // rate factor only raise the flow stress): such steps skip its pow and log
+  const bool below_floor = !st.failed && p_new >= 0.0 && q <= std::min(m.A * (1.0 - D_old), m.S_max) * m.sigma_0;
+  const double Y = st.failed ? 0.0 : (below_floor ? q : hjc_flow_stress(m, p_new, D_old, eps_dot));
   if (q > Y && q > 0.0) {
     flow = 1.5 * s / q;
     dlambda = G_D > 0.0 ? (q - Y) / (3.0 * G_D) : 0.0;
@@ -259,10 +262,13 @@ ConcreteUpdate concrete_update(const ConcreteParameters &m, const Mat3 &L, doubl
   }
 
   // ---- elastic deformation gradient (60): L^E = L - L^D, L^D from (4) with null plastic spin ----
+  // an elastic step (no flow) has L^E = L: its exponential is the trial's, and without compaction
+  // its J^E the trial's, bit for bit (cube roots and exponentials were a fifth of an update)
   const double lambda_rate = dlambda / dt;
-  st.FE = exponential_update(L - lambda_rate * flow, dt) * st.FE * vol_factor;
+  const Mat3 expLE = dlambda > 0.0 ? exponential_update(L - lambda_rate * flow, dt) : expL;
+  st.FE = expLE * st.FE * vol_factor;
   const double JE = st.FE.determinant();
-  const Volumetric vol = volumetric_response(m, JE, phi);
+  const Volumetric vol = volumetric_response(m, JE, JE == JE_trial ? c_trial : std::cbrt(JE), phi);
   st.phi = phi;
   st.D = D_new;
   st.lambda += dlambda;
