@@ -158,19 +158,20 @@ double PairCrushableSph::radii2cut(double ri, double rj)
   return eta * kVolumeOfRadius * (ri + rj);
 }
 
+// particles of the same body (their body index, set each step by compute)
 bool PairCrushableSph::interact(int i, int j) const
 {
-  return (atom->mask[i] & particles_bit) && (atom->mask[j] & particles_bit) &&
-         (atom->type[i] - 1) % nbodies == (atom->type[j] - 1) % nbodies;
+  return particle_body[i] >= 0 && particle_body[i] == particle_body[j];
 }
 
 // For particles i, j that interact and lie within their support 2 h_ij: x_i - x_j and grad_i W_ij.
-bool PairCrushableSph::kernel_gradient(int i, int j, Vec3 &xij, Vec3 &grad) const
+bool PairCrushableSph::kernel_gradient(int i, int j, Vec3 &xij, double &r, Vec3 &grad) const
 {
   if (!interact(i, j)) return false;
   double **x = atom->x;
   xij = Vec3(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
-  const double r = xij.norm(), h = 0.5 * (data[kData * i + 9] + data[kData * j + 9]);
+  r = xij.norm();
+  const double h = 0.5 * (data[kData * i + 9] + data[kData * j + 9]);
   if (!(r > 0.0) || r >= 2.0 * h) return false;
   grad = crushable::cubic_spline_derivative(r, h) / r * xij;
   return true;
@@ -199,7 +200,7 @@ void PairCrushableSph::find_near()
     for (int jj = 0; jj < lists.count(ii); ++jj) {
       Near n;
       n.j = jlist[jj];
-      if (kernel_gradient(i, n.j, n.xij, n.grad)) near.push_back(n);
+      if (kernel_gradient(i, n.j, n.xij, n.r, n.grad)) near.push_back(n);
     }
     near_start[ii + 1] = static_cast<int>(near.size());
   }
@@ -216,8 +217,12 @@ void PairCrushableSph::compute(int eflag, int vflag)
   // after a reneighbouring: the particles' lists, a pair within h_i + h_j (= 2 h_ij) and the skin;
   // h = eta V_0^(1/3) from the particle's radius (3 V_0 / 4 pi)^(1/3), known on the ghosts too
   reach.resize(nall);
-  for (int i = 0; i < nall; ++i)
-    reach[i] = (atom->mask[i] & particles_bit) ? eta * kVolumeOfRadius * atom->radius[i] : -1.0;
+  particle_body.resize(nall);
+  for (int i = 0; i < nall; ++i) {
+    const bool particle = atom->mask[i] & particles_bit;
+    reach[i] = particle ? eta * kVolumeOfRadius * atom->radius[i] : -1.0;
+    particle_body[i] = particle ? (atom->type[i] - 1) % nbodies : -1;
+  }
   lists.update(lmp, reach);
   data.assign(static_cast<std::size_t>(kData) * nall, 0.0);
   for (int ii = 0; ii < lists.inum(); ++ii) fill(lists.atom(ii));
@@ -239,7 +244,7 @@ void PairCrushableSph::compute(int eflag, int vflag)
       const double Vj = data[kData * j + 6];
       const Vec3 vji(v[j][0] - v[i][0], v[j][1] - v[i][1], v[j][2] - v[i][2]);
       A += Vj * vji * grad.transpose();
-      K -= Vj * xij * grad.transpose();
+      if (correction) K -= Vj * xij * grad.transpose();    // only the corrected gradient needs it
       ++count;
     }
     // the corrected gradient is exact for a linear field; the plain one is the force's conjugate,
@@ -257,12 +262,12 @@ void PairCrushableSph::compute(int eflag, int vflag)
     const double *di = &data[kData * i];
     const Mat3 si = crushable::from_voigt(di);
     Vec3 fi = Vec3::Zero();
-    double vmax = 0.0;
+    double vmax2 = 0.0;
     for (int k = near_start[ii]; k < near_start[ii + 1]; ++k) {
       const int j = near[k].j;
       const Vec3 &xij = near[k].xij, &grad = near[k].grad;
       const double *dj = &data[kData * j];
-      const double r = xij.norm(), h = 0.5 * (di[9] + dj[9]);
+      const double r = near[k].r, h = 0.5 * (di[9] + dj[9]);
       const Mat3 sj = crushable::from_voigt(dj);
       const Vec3 vij(v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]);
       const double approach = vij.dot(xij);
@@ -275,11 +280,11 @@ void PairCrushableSph::compute(int eflag, int vflag)
       const double vv = di[6] * dj[6];
       fi += vv * ((si + sj) * grad - q * grad);
       dissipated += 0.5 * dt * vv * q * vij.dot(grad);
-      vmax = std::max(vmax, vij.norm());
+      vmax2 = std::max(vmax2, vij.squaredNorm());
     }
     for (int d = 0; d < 3; ++d) f[i][d] += fi[d];
     // CFL: 0.6 h / (c + |v_ij|); with fix crushable/tet's dt/safety 0.5, Monaghan's 0.3
-    dt_min = std::min(dt_min, 0.6 * di[9] / (di[8] + vmax));
+    dt_min = std::min(dt_min, 0.6 * di[9] / (di[8] + std::sqrt(vmax2)));
   }
   if (advance) elements->add_particle_dissipation(dissipated);
   elements->report_particle_time_step(dt_min);
@@ -303,5 +308,6 @@ void PairCrushableSph::unpack_forward_comm(int n, int first, double *buf)
 double PairCrushableSph::memory_usage()
 {
   return static_cast<double>(data.capacity() + reach.capacity()) * sizeof(double) + lists.memory_usage() +
+         static_cast<double>(particle_body.capacity() * sizeof(int)) +
          static_cast<double>(near.capacity() * sizeof(Near) + near_start.capacity() * sizeof(int));
 }

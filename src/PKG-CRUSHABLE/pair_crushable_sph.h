@@ -55,14 +55,16 @@ class PairCrushableSph : public Pair {
   std::vector<double> reach;   // their smoothing lengths h (-1: not a particle), for the lists
   struct Near {
     int j;
+    double r;                     // |x_i - x_j|
     Eigen::Vector3d xij, grad;    // x_i - x_j, grad_i W_ij
   };
+  std::vector<int> particle_body;    // per local + ghost atom: its body if a particle, else -1
   std::vector<Near> near;        // this step's interacting pairs, CSR over the lists' local particles
   std::vector<int> near_start;
 
   void allocate();
   bool interact(int i, int j) const;
-  bool kernel_gradient(int i, int j, Eigen::Vector3d &xij, Eigen::Vector3d &grad) const;
+  bool kernel_gradient(int i, int j, Eigen::Vector3d &xij, double &r, Eigen::Vector3d &grad) const;
   void fill(int i);
   void find_near();
 };
