@@ -316,9 +316,14 @@ void FixCrushableTet::initialise_states()
 // node is not known on this rank (the ghost cut-off is too small for the elements).
 bool FixCrushableTet::find_nodes(int i, int *j)
 {
+  return cached_nodes(i, j) || look_up_nodes(i, j);    // the look-up says which node is missing
+}
+
+bool FixCrushableTet::cached_nodes(int i, int *j)
+{
   refresh_node_index();
   const auto &cached = node_index[i];
-  if (cached[0] < 0) return look_up_nodes(i, j);    // says which node is missing
+  if (cached[0] < 0) return false;
   for (int k = 0; k < 4; ++k) j[k] = cached[k];
   return true;
 }

@@ -82,6 +82,9 @@ class FixCrushableTet : public Fix {
   // Mass of element or particle i (rho_0 V_0), and its reference volume V_0.
   double carrier_mass(int i) const;
   double reference_volume(int i) const;
+  // The atom indices of local element i's nodes (the images nearest to it), from the fix's cache;
+  // false (and nothing recorded) when one is not known on this rank.
+  bool cached_nodes(int i, int *j);
   // Bodies of crushable/read_mesh: nodes of body b (0-based) have atom type b + 1, its elements
   // nbodies + b + 1, its particles 2 nbodies + b + 1.
   // Collective; pair styles call it from init_style, before this fix's init.

@@ -206,21 +206,16 @@ void PairCrushableContact::gather_radii()
       radius[i] = elements->contact_radius(i);
     } else if ((atom->mask[i] & elements_bit) && (atom->mask[i] & surface_bit)) {
       radius[i] = elements->contact_radius(i);
-      const int *tags = atom->iarray[nodes_index][i];
-      double c[3] = {0.0, 0.0, 0.0};
       int node[4];
-      bool found = true;
-      for (int k = 0; k < 4 && found; ++k) {
-        const int m = atom->map(tags[k]);
-        if (m < 0) {
-          found = false;
-          missing_node = tags[k];
-          break;
-        }
-        node[k] = domain->closest_image(i, m);
-        for (int d = 0; d < 3; ++d) c[d] += 0.25 * x[node[k]][d];
+      if (!elements->cached_nodes(i, node)) {    // name the missing node
+        const int *tags = atom->iarray[nodes_index][i];
+        for (int k = 0; k < 4; ++k)
+          if (atom->map(tags[k]) < 0) missing_node = tags[k];
+        continue;
       }
-      if (!found) continue;
+      double c[3] = {0.0, 0.0, 0.0};
+      for (int k = 0; k < 4; ++k)
+        for (int d = 0; d < 3; ++d) c[d] += 0.25 * x[node[k]][d];
       for (int d = 0; d < 3; ++d) x[i][d] = c[d];
       for (int k = 0; k < 4; ++k) {
         const double dx = x[node[k]][0] - c[0], dy = x[node[k]][1] - c[1], dz = x[node[k]][2] - c[2];
