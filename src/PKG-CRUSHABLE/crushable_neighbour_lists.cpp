@@ -109,23 +109,13 @@ void CrushableNeighbourLists::gather_positions(LAMMPS *lmp)
 void CrushableNeighbourLists::make_atom_lists(int nall)
 {
   listed.assign(nall, 0);
-  ilist.clear();
-  offsets.assign(1, 0);
-  jatoms.clear();
-  for (std::size_t p = 0; p < atoms.size(); ++p) {
-    listed[atoms[p]] = static_cast<int>(p) + 1;
-    if (!owned[p]) continue;
-    ilist.push_back(atoms[p]);
-    const int *q = search.neighbours(static_cast<int>(p));
-    for (int k = 0; k < search.count(static_cast<int>(p)); ++k) jatoms.push_back(atoms[q[k]]);
-    offsets.push_back(static_cast<int>(jatoms.size()));
-  }
+  for (std::size_t p = 0; p < atoms.size(); ++p) listed[atoms[p]] = static_cast<int>(p) + 1;
+  fill_lists(atoms, search, [&](std::size_t p) { return owned[p] != 0; });
 }
 
 double CrushableNeighbourLists::memory_usage() const
 {
-  return static_cast<double>((ilist.capacity() + atoms.capacity() + offsets.capacity() + jatoms.capacity() +
-                              listed.capacity()) * sizeof(int) +
+  return static_cast<double>(lists_bytes() + (atoms.capacity() + listed.capacity()) * sizeof(int) +
                              r.capacity() * sizeof(double) + x.capacity() * sizeof(Eigen::Vector3d) +
                              owned.capacity() + search.memory_bytes());
 }

@@ -14,6 +14,7 @@
 
 #include "lmptype.h"
 
+#include <cstddef>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -22,7 +23,41 @@ class LAMMPS;
 // The positions of the atoms of `atoms` (indices), into x.
 void gather_atom_positions(LAMMPS *lmp, const std::vector<int> &atoms, std::vector<Eigen::Vector3d> &x);
 
-class CrushableNeighbourLists {
+// Lists of local atoms over local and ghost atoms, as atom indices in CSR form: what both pairs'
+// list classes (this file's and crushable_surface_lists.h) hand to their loops.
+class CrushableAtomLists {
+ public:
+  // the local atoms with a list, and each one's neighbours as atom indices
+  int inum() const { return static_cast<int>(ilist.size()); }
+  int atom(int ii) const { return ilist[ii]; }
+  int count(int ii) const { return offsets[ii + 1] - offsets[ii]; }
+  const int *neighbours(int ii) const { return jatoms.data() + offsets[ii]; }
+
+ protected:
+  std::vector<int> ilist;             // local atoms with lists
+  std::vector<int> offsets, jatoms;   // neighbours as atom indices, CSR over ilist
+  // the lists of the searched points p (atom atoms[p]) for which has_list(p), from the search
+  template <class HasList>
+  void fill_lists(const std::vector<int> &atoms, const crushable::NeighbourSearch &search, HasList has_list)
+  {
+    ilist.clear();
+    offsets.assign(1, 0);
+    jatoms.clear();
+    for (std::size_t p = 0; p < atoms.size(); ++p) {
+      if (!has_list(p)) continue;
+      ilist.push_back(atoms[p]);
+      const int *q = search.neighbours(static_cast<int>(p));
+      for (int k = 0; k < search.count(static_cast<int>(p)); ++k) jatoms.push_back(atoms[q[k]]);
+      offsets.push_back(static_cast<int>(jatoms.size()));
+    }
+  }
+  std::size_t lists_bytes() const
+  {
+    return (ilist.capacity() + offsets.capacity() + jatoms.capacity()) * sizeof(int);
+  }
+};
+
+class CrushableNeighbourLists : public CrushableAtomLists {
  public:
   // Lists of the local atoms i with reach[i] >= 0 (others: reach < 0, left out) over local and ghost
   // atoms j of reach[j] >= 0, j listed when |x_i - x_j| <= reach_i + reach_j + skin (neighbor->skin),
@@ -30,18 +65,12 @@ class CrushableNeighbourLists {
   // reach are added (within reach_i + reach_j + 2 skin). reach has nlocal + nghost entries.
   void update(LAMMPS *lmp, const std::vector<double> &reach);
   void invalidate() { built_at = -1; }
-  // the local atoms with a list, and each one's neighbours as atom indices (ii is not i's rank
-  // among the locals once atoms have been added)
-  int inum() const { return static_cast<int>(ilist.size()); }
-  int atom(int ii) const { return ilist[ii]; }
-  int count(int ii) const { return offsets[ii + 1] - offsets[ii]; }
-  const int *neighbours(int ii) const { return jatoms.data() + offsets[ii]; }
+  // (the lists of CrushableAtomLists: ii is not i's rank among the locals once atoms were added)
   double memory_usage() const;
 
  private:
   bigint built_at = -1;              // neighbor->ncalls of the last build
-  std::vector<int> ilist, atoms;     // local atoms with lists; the atom of each searched point
-  std::vector<int> offsets, jatoms;  // neighbours as atom indices, CSR over ilist
+  std::vector<int> atoms;            // the atom of each searched point
   std::vector<int> listed;           // per atom: its point + 1, 0 if not searched
   std::vector<Eigen::Vector3d> x;    // the points' positions, reaches, owned flags
   std::vector<double> r;

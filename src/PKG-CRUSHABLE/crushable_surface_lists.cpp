@@ -108,25 +108,15 @@ void CrushableSurfaceLists::gather_positions(LAMMPS *lmp)
 void CrushableSurfaceLists::make_atom_lists(int nall)
 {
   listed.assign(nall, 0);
+  for (std::size_t p = 0; p < atoms.size(); ++p) listed[atoms[p]] = static_cast<int>(p) + 1;
+  fill_lists(atoms, search, [&](std::size_t p) { return owned[p] && is_query[p]; });
   list_index.assign(nall, -1);
-  ilist.clear();
-  offsets.assign(1, 0);
-  jatoms.clear();
-  for (std::size_t p = 0; p < atoms.size(); ++p) {
-    listed[atoms[p]] = static_cast<int>(p) + 1;
-    if (!owned[p] || !is_query[p]) continue;
-    list_index[atoms[p]] = static_cast<int>(ilist.size());
-    ilist.push_back(atoms[p]);
-    const int *q = search.neighbours(static_cast<int>(p));
-    for (int k = 0; k < search.count(static_cast<int>(p)); ++k) jatoms.push_back(atoms[q[k]]);
-    offsets.push_back(static_cast<int>(jatoms.size()));
-  }
+  for (int ii = 0; ii < inum(); ++ii) list_index[atom(ii)] = ii;
 }
 
 double CrushableSurfaceLists::memory_usage() const
 {
-  return static_cast<double>((atoms.capacity() + listed.capacity() + ilist.capacity() + list_index.capacity() +
-                              offsets.capacity() + jatoms.capacity()) * sizeof(int) +
+  return static_cast<double>(lists_bytes() + (atoms.capacity() + listed.capacity() + list_index.capacity()) * sizeof(int) +
                              r.capacity() * sizeof(double) + x.capacity() * sizeof(Eigen::Vector3d) +
                              owned.capacity() + is_query.capacity() + is_target.capacity() + search.memory_bytes());
 }

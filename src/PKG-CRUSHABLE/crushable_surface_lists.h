@@ -10,7 +10,7 @@
 #ifndef LMP_CRUSHABLE_SURFACE_LISTS_H
 #define LMP_CRUSHABLE_SURFACE_LISTS_H
 
-#include "core/neighbour_search.h"
+#include "crushable_neighbour_lists.h"
 
 #include "lmptype.h"
 
@@ -19,7 +19,7 @@
 namespace LAMMPS_NS {
 class LAMMPS;
 
-class CrushableSurfaceLists {
+class CrushableSurfaceLists : public CrushableAtomLists {
  public:
   // Atoms with reach[i] >= 0 are points; query[i]: a local one gets a list; target[i]: it may be in
   // the lists, j listed for i when |x_i - x_j| <= reach_i + reach_j + skin. All have nlocal + nghost
@@ -30,17 +30,13 @@ class CrushableSurfaceLists {
   void invalidate() { built_at = -1; }
   bool stale(LAMMPS *lmp) const;
   double listed_reach(int i) const { return i < static_cast<int>(listed.size()) && listed[i] ? r[listed[i] - 1] : -1.0; }
-  // the list of local atom i (-1: none), and the lists as those of CrushableNeighbourLists
+  // the list of local atom i (-1: none); the lists themselves are CrushableAtomLists'
   int list_of(int i) const { return i < static_cast<int>(list_index.size()) ? list_index[i] : -1; }
-  int inum() const { return static_cast<int>(ilist.size()); }
-  int atom(int ii) const { return ilist[ii]; }
-  int count(int ii) const { return offsets[ii + 1] - offsets[ii]; }
-  const int *neighbours(int ii) const { return jatoms.data() + offsets[ii]; }
   double memory_usage() const;
 
  private:
   bigint built_at = -1;
-  std::vector<int> atoms, listed, ilist, list_index, offsets, jatoms;
+  std::vector<int> atoms, listed, list_index;
   std::vector<Eigen::Vector3d> x;
   std::vector<double> r;
   std::vector<char> owned, is_query, is_target;
