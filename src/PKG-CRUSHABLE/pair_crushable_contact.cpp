@@ -195,6 +195,23 @@ bool PairCrushableContact::in_contact_set(int i, int j) const
 // surface elements' centroids of this step's node positions (fix crushable/tet moves its carriers
 // only after the forces; interior ones have no pinball here) and extents, then all on the ghosts by
 // forward communication
+namespace {
+// The centroid c of the element with nodes node (atom indices) and its extent, the distance of its
+// farthest node from c.
+double centroid_and_extent(double **x, const int node[4], double c[3])
+{
+  for (int d = 0; d < 3; ++d) c[d] = 0.0;
+  for (int k = 0; k < 4; ++k)
+    for (int d = 0; d < 3; ++d) c[d] += 0.25 * x[node[k]][d];
+  double e = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    const double dx = x[node[k]][0] - c[0], dy = x[node[k]][1] - c[1], dz = x[node[k]][2] - c[2];
+    e = std::max(e, std::sqrt(dx * dx + dy * dy + dz * dz));
+  }
+  return e;
+}
+}    // namespace
+
 void PairCrushableContact::gather_radii()
 {
   const int nall = atom->nlocal + atom->nghost;
@@ -213,14 +230,9 @@ void PairCrushableContact::gather_radii()
           if (atom->map(tags[k]) < 0) missing_node = tags[k];
         continue;
       }
-      double c[3] = {0.0, 0.0, 0.0};
-      for (int k = 0; k < 4; ++k)
-        for (int d = 0; d < 3; ++d) c[d] += 0.25 * x[node[k]][d];
+      double c[3];
+      extent[i] = centroid_and_extent(x, node, c);
       for (int d = 0; d < 3; ++d) x[i][d] = c[d];
-      for (int k = 0; k < 4; ++k) {
-        const double dx = x[node[k]][0] - c[0], dy = x[node[k]][1] - c[1], dz = x[node[k]][2] - c[2];
-        extent[i] = std::max(extent[i], std::sqrt(dx * dx + dy * dy + dz * dz));
-      }
     }
   }
   comm->forward_comm(this);
@@ -233,19 +245,13 @@ double PairCrushableContact::element_extent(int i) const
   double **x = atom->x;
   const int *tags = atom->iarray[nodes_index][i];
   int node[4];
-  double c[3] = {0.0, 0.0, 0.0};
   for (int k = 0; k < 4; ++k) {
     const int m = atom->map(tags[k]);
     if (m < 0) return 0.0;
     node[k] = domain->closest_image(i, m);
-    for (int d = 0; d < 3; ++d) c[d] += 0.25 * x[node[k]][d];
   }
-  double e = 0.0;
-  for (int k = 0; k < 4; ++k) {
-    const double dx = x[node[k]][0] - c[0], dy = x[node[k]][1] - c[1], dz = x[node[k]][2] - c[2];
-    e = std::max(e, std::sqrt(dx * dx + dy * dy + dz * dz));
-  }
-  return e;
+  double c[3];
+  return centroid_and_extent(x, node, c);
 }
 
 // The nodes of element j (local or ghost; the images nearest to it), their positions, and its free
