@@ -15,37 +15,37 @@ namespace {
 constexpr std::size_t kMostAdded = 64;
 }    // namespace
 
-void CrushableNeighbourLists::update(LAMMPS *lmp, const std::vector<double> &reach)
+void CrushableNeighbourLists::update(LAMMPS *lmp, const std::vector<double> &reach, const std::vector<int> *apart)
 {
   Atom *atom = lmp->atom;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   const bool reneighboured = built_at != lmp->neighbor->ncalls || built_at < 0;
-  if (reneighboured || static_cast<int>(listed.size()) != nall) {
-    build(lmp, reach);
+  if (reneighboured || static_cast<int>(listed.size()) != nall || grouped != (apart != nullptr)) {
+    build(lmp, reach, apart);
     return;
   }
   // Between reneighbourings the atoms keep their indices; erosion only gives some of them a reach
   // (new particles, newly exposed surface). Those join the lists; a listed atom whose reach grew
-  // or vanished (not done by erosion) needs a rebuild.
+  // or vanished (not done by erosion), or whose group changed, needs a rebuild.
   std::vector<int> fresh;
   for (int i = 0; i < nall; ++i) {
     if (reach[i] < 0.0 && !listed[i]) continue;
     if (!listed[i]) {
       fresh.push_back(i);
-    } else if (reach[i] < 0.0 || reach[i] > r[listed[i] - 1]) {
-      build(lmp, reach);
+    } else if (reach[i] < 0.0 || reach[i] > r[listed[i] - 1] || (apart && (*apart)[i] != group[listed[i] - 1])) {
+      build(lmp, reach, apart);
       return;
     }
   }
   if (fresh.empty()) return;
   if (fresh.size() > std::max(kMostAdded, atoms.size() / 32)) {
-    build(lmp, reach);
+    build(lmp, reach, apart);
     return;
   }
-  add(lmp, reach, fresh);
+  add(lmp, reach, apart, fresh);
 }
 
-void CrushableNeighbourLists::build(LAMMPS *lmp, const std::vector<double> &reach)
+void CrushableNeighbourLists::build(LAMMPS *lmp, const std::vector<double> &reach, const std::vector<int> *apart)
 {
   Atom *atom = lmp->atom;
   built_at = lmp->neighbor->ncalls;
@@ -55,13 +55,16 @@ void CrushableNeighbourLists::build(LAMMPS *lmp, const std::vector<double> &reac
     if (reach[i] >= 0.0) atoms.push_back(i);
   r.resize(atoms.size());
   owned.resize(atoms.size());
+  grouped = apart != nullptr;
+  group.resize(apart ? atoms.size() : 0);
   for (std::size_t p = 0; p < atoms.size(); ++p) {
     r[p] = reach[atoms[p]];
     owned[p] = atoms[p] < nlocal;
+    if (apart) group[p] = (*apart)[atoms[p]];
   }
   gather_positions(lmp);
   try {
-    search.build(x, r, owned, lmp->neighbor->skin);
+    search.build(x, r, owned, lmp->neighbor->skin, sides, apart ? &group : nullptr);
   } catch (const std::exception &e) {
     lmp->error->one(FLERR, "crushable pair styles: {}; a node or particle blew up: check the time step "
                            "and the material parameters", e.what());
@@ -72,17 +75,19 @@ void CrushableNeighbourLists::build(LAMMPS *lmp, const std::vector<double> &reac
 // The points of `fresh` join at the end. Every atom has moved less than skin/2 since the last
 // reneighbouring (LAMMPS's check), so two atoms approach each other by less than 2 skin before the
 // next one: the new pairs are searched within r_i + r_j + 2 skin.
-void CrushableNeighbourLists::add(LAMMPS *lmp, const std::vector<double> &reach, const std::vector<int> &fresh)
+void CrushableNeighbourLists::add(LAMMPS *lmp, const std::vector<double> &reach, const std::vector<int> *apart,
+                                  const std::vector<int> &fresh)
 {
   const int first_new = static_cast<int>(atoms.size());
   for (const int i : fresh) {
     atoms.push_back(i);
     r.push_back(reach[i]);
     owned.push_back(i < lmp->atom->nlocal);
+    if (apart) group.push_back((*apart)[i]);
   }
   gather_positions(lmp);
   try {
-    search.add(x, r, owned, 2.0 * lmp->neighbor->skin, first_new);
+    search.add(x, r, owned, 2.0 * lmp->neighbor->skin, first_new, sides, apart ? &group : nullptr);
   } catch (const std::exception &e) {
     lmp->error->one(FLERR, "crushable pair styles: {}; a node or particle blew up: check the time step "
                            "and the material parameters", e.what());
@@ -116,6 +121,7 @@ void CrushableNeighbourLists::make_atom_lists(int nall)
 double CrushableNeighbourLists::memory_usage() const
 {
   return static_cast<double>(lists_bytes() + (atoms.capacity() + listed.capacity()) * sizeof(int) +
-                             r.capacity() * sizeof(double) + x.capacity() * sizeof(Eigen::Vector3d) +
+                             group.capacity() * sizeof(int) + r.capacity() * sizeof(double) +
+                             x.capacity() * sizeof(Eigen::Vector3d) +
                              owned.capacity() + search.memory_bytes());
 }

@@ -1,6 +1,7 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   crushable: full neighbour lists of the pairs over only the atoms that interact (surface elements
-   and particles for contact, particles for SPH), by core/neighbour_search.h; rebuilt after every
+   crushable: neighbour lists of the pairs over only the atoms that interact (surface elements and
+   particles for contact: full lists; particles for SPH: half lists, each pair once over all ranks),
+   by core/neighbour_search.h; rebuilt after every
    reneighbouring of LAMMPS (neighbor->ncalls), so ghosts and indices are always this build's, and
    extended between reneighbourings by the atoms that erosion has just given a reach (new particles,
    newly exposed surface), so that a conversion needs no reneighbouring.
@@ -59,25 +60,33 @@ class CrushableAtomLists {
 
 class CrushableNeighbourLists : public CrushableAtomLists {
  public:
+  // full lists (every pair on each local side) or half lists (each pair once over all ranks)
+  explicit CrushableNeighbourLists(crushable::Sides sides = crushable::Sides::both) : sides(sides) {}
   // Lists of the local atoms i with reach[i] >= 0 (others: reach < 0, left out) over local and ghost
   // atoms j of reach[j] >= 0, j listed when |x_i - x_j| <= reach_i + reach_j + skin (neighbor->skin),
   // built when LAMMPS has reneighboured since the last call; otherwise atoms that have newly got a
-  // reach are added (within reach_i + reach_j + 2 skin). reach has nlocal + nghost entries.
-  void update(LAMMPS *lmp, const std::vector<double> &reach);
+  // reach are added (within reach_i + reach_j + 2 skin). reach has nlocal + nghost entries. With
+  // apart (nlocal + nghost entries), atoms of the same group apart[i] == apart[j] >= 0 are never
+  // paired; an atom's group must not change while it is listed (a change rebuilds the lists).
+  void update(LAMMPS *lmp, const std::vector<double> &reach, const std::vector<int> *apart = nullptr);
   void invalidate() { built_at = -1; }
   // (the lists of CrushableAtomLists: ii is not i's rank among the locals once atoms were added)
   double memory_usage() const;
 
  private:
+  crushable::Sides sides;
   bigint built_at = -1;              // neighbor->ncalls of the last build
   std::vector<int> atoms;            // the atom of each searched point
   std::vector<int> listed;           // per atom: its point + 1, 0 if not searched
   std::vector<Eigen::Vector3d> x;    // the points' positions, reaches, owned flags
   std::vector<double> r;
   std::vector<char> owned;
+  bool grouped = false;              // built with apart
+  std::vector<int> group;            // the points' groups of apart (empty without)
   crushable::NeighbourSearch search;
-  void build(LAMMPS *lmp, const std::vector<double> &reach);
-  void add(LAMMPS *lmp, const std::vector<double> &reach, const std::vector<int> &fresh);
+  void build(LAMMPS *lmp, const std::vector<double> &reach, const std::vector<int> *apart);
+  void add(LAMMPS *lmp, const std::vector<double> &reach, const std::vector<int> *apart,
+           const std::vector<int> &fresh);
   void gather_positions(LAMMPS *lmp);
   void make_atom_lists(int nall);
 };

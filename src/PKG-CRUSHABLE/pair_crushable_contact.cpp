@@ -283,13 +283,20 @@ bool PairCrushableContact::element_nodes(int j, int node[4], Eigen::Vector3d xn[
 
 // After LAMMPS reneighboured: the lists of the carriers with a pinball (surface elements and
 // particles, at their positions of this step), each pair within its pinballs' radii and the skin.
+// With pair crushable/sph no pinball pair of one body acts (its elements never touch, its particles
+// interact through SPH, and a particle meets its body's faces through the surface lists), so the
+// lists hold only pairs of different bodies; without it, particles of one body touch.
 void PairCrushableContact::update_lists()
 {
   const int nall = atom->nlocal + atom->nghost;
   list_reach.resize(nall);
-  for (int i = 0; i < nall; ++i)
-    list_reach[i] = (atom->mask[i] & (elements_bit | particles_bit)) && atom->radius[i] > 0.0 ? atom->radius[i] : -1.0;
-  lists.update(lmp, list_reach);
+  list_body.resize(nall);
+  for (int i = 0; i < nall; ++i) {
+    const bool carrier = atom->mask[i] & (elements_bit | particles_bit);
+    list_reach[i] = carrier && atom->radius[i] > 0.0 ? atom->radius[i] : -1.0;
+    list_body[i] = carrier ? body(i) : -1;
+  }
+  lists.update(lmp, list_reach, sph_active ? &list_body : nullptr);
   update_surface_lists();
 }
 
@@ -685,7 +692,7 @@ void PairCrushableContact::unpack_forward_comm(int n, int first, double *buf)
 double PairCrushableContact::memory_usage()
 {
   return static_cast<double>(radius.capacity() + extent.capacity() + list_reach.capacity() + surface_reach.capacity()) *
-             sizeof(double) +
+             sizeof(double) + static_cast<double>(list_body.capacity() * sizeof(int)) +
          static_cast<double>(fresh.capacity() + is_query.capacity() + is_target.capacity()) +
          static_cast<double>(geometry_slot.capacity() * sizeof(int) + geometry.capacity() * sizeof(ElementGeometry) +
                              contacts.capacity() * sizeof(SurfaceContact)) +

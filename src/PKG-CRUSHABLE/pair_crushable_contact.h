@@ -53,6 +53,7 @@ class PairCrushableContact : public Pair, public CrushableConversionListener {
   int missing_node;                // tag of a node add_force did not find (0: none)
   CrushableNeighbourLists lists;   // of the carriers with a pinball
   std::vector<double> list_reach;  // their pinball radii (-1: none), for the lists
+  std::vector<int> list_body;      // their bodies, kept apart in the lists with pair crushable/sph
   CrushableSurfaceLists surface_lists;          // particles against surface elements
   std::vector<double> surface_reach;            // their reaches, for those lists
   std::vector<char> is_query, is_target;

@@ -16,8 +16,10 @@
    conserved, and with the particles' work V_0 sigma : D (fix crushable/tet) the uncorrected
    gradient would conserve energy exactly. Particles of different bodies, and particles
    and elements, touch through pair crushable/contact (pair_style hybrid/overlay).
-   Order in a step: kernel sums and material update of the local particles, forward communication
-   of stress, V_0, mass and sound speed, then the forces.
+   Each pair is visited once over all ranks (half lists) and gives both particles their shares.
+   Order in a step: the kernel sums of the velocity gradients (the ghosts' shares summed on their
+   owners by a reverse communication), the material update of the local particles, a forward
+   communication of stress, V_0, mass and sound speed, then the forces.
 ------------------------------------------------------------------------- */
 
 #include "pair_crushable_sph.h"
@@ -58,6 +60,7 @@ PairCrushableSph::PairCrushableSph(LAMMPS *lmp) :
   single_enable = 0;
   restartinfo = 0;
   comm_forward = kData;
+  comm_reverse = kSums;
   no_virial_fdotr_compute = 1;
   finitecutflag = 1;    // inputs may still say 'neighbor multi' with 'collection/interval'
 }
@@ -170,9 +173,9 @@ bool PairCrushableSph::kernel_gradient(int i, int j, Vec3 &xij, double &r, Vec3 
   if (!interact(i, j)) return false;
   double **x = atom->x;
   xij = Vec3(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
-  r = xij.norm();
-  const double h = 0.5 * (data[kData * i + 9] + data[kData * j + 9]);
-  if (!(r > 0.0) || r >= 2.0 * h) return false;
+  const double h = 0.5 * (data[kData * i + 9] + data[kData * j + 9]), r2 = xij.squaredNorm();
+  if (!(r2 > 0.0) || r2 >= 4.0 * h * h) return false;    // the lists reach 2 h_ij + skin
+  r = std::sqrt(r2);
   grad = crushable::cubic_spline_derivative(r, h) / r * xij;
   return true;
 }
@@ -188,8 +191,9 @@ void PairCrushableSph::fill(int i)
   d[9] = eta * std::cbrt(elements->reference_volume(i));
 }
 
-// This step's interacting pairs of each local particle, with x_i - x_j and grad_i W_ij: positions
-// and smoothing lengths do not change within the step, so both passes of compute() use them.
+// This step's interacting pairs, each once over all ranks (half lists), with x_i - x_j and
+// grad_i W_ij: positions and smoothing lengths do not change within the step, so both passes of
+// compute() use them.
 void PairCrushableSph::find_near()
 {
   near.clear();
@@ -204,6 +208,46 @@ void PairCrushableSph::find_near()
     }
     near_start[ii + 1] = static_cast<int>(near.size());
   }
+}
+
+// The kernel sums of the velocity gradient, both sides of each pair: for particle i,
+//     A_i = sum_j V_j (v_j - v_i) grad_i W_ij^T,   K_i = -sum_j V_j (x_i - x_j) grad_i W_ij^T,
+// and since grad_j W_ji = -grad_i W_ij, the pair adds the same outer products to j, weighted by
+// V_i. A ghost's share goes to its owner by the reverse communication.
+void PairCrushableSph::sum_velocity_gradients()
+{
+  double **v = atom->v;
+  for (int ii = 0; ii < lists.inum(); ++ii) {
+    const int i = lists.atom(ii);
+    double *si = &sums[kSums * i];
+    const double Vi = data[kData * i + 6];
+    const Vec3 vi(v[i][0], v[i][1], v[i][2]);
+    for (int k = near_start[ii]; k < near_start[ii + 1]; ++k) {
+      const int j = near[k].j;
+      double *sj = &sums[kSums * j];
+      const double Vj = data[kData * j + 6];
+      const Vec3 &grad = near[k].grad;
+      const Vec3 vji = Vec3(v[j][0], v[j][1], v[j][2]) - vi;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+          const double p = vji[a] * grad[b];
+          si[3 * a + b] += Vj * p;
+          sj[3 * a + b] += Vi * p;
+        }
+      if (correction) {    // only the corrected gradient needs K
+        const Vec3 &xij = near[k].xij;
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b) {
+            const double p = xij[a] * grad[b];
+            si[9 + 3 * a + b] -= Vj * p;
+            sj[9 + 3 * a + b] -= Vi * p;
+          }
+      }
+      si[18] += 1.0;
+      sj[18] += 1.0;
+    }
+  }
+  comm->reverse_comm(this);
 }
 
 void PairCrushableSph::compute(int eflag, int vflag)
@@ -224,45 +268,53 @@ void PairCrushableSph::compute(int eflag, int vflag)
     particle_body[i] = particle ? (atom->type[i] - 1) % nbodies : -1;
   }
   lists.update(lmp, reach);
-  data.assign(static_cast<std::size_t>(kData) * nall, 0.0);
+  // per-atom rows, written (and communicated) for the particles only: the other rows are not read
+  if (data.size() < static_cast<std::size_t>(kData) * nall) data.resize(static_cast<std::size_t>(kData) * nall);
+  if (sums.size() < static_cast<std::size_t>(kSums) * nall) sums.resize(static_cast<std::size_t>(kSums) * nall);
+  vmax2.resize(nall);
   for (int ii = 0; ii < lists.inum(); ++ii) fill(lists.atom(ii));
   comm_size = kData;
   comm->forward_comm(this);
+  for (int i = 0; i < nall; ++i)
+    if (particle_body[i] >= 0) {
+      std::fill_n(&sums[kSums * i], kSums, 0.0);
+      vmax2[i] = 0.0;
+    }
 
   find_near();
-  double **v = atom->v, **f = atom->f;
   // 1. velocity gradient and material update of the local particles; at the set-up of a run
   // (update->setupflag) only the forces of the stored stresses, as fix crushable/tet does
   const bool advance = update->setupflag == 0;
-  for (int ii = 0; ii < lists.inum() && advance; ++ii) {
-    const int i = lists.atom(ii);
-    Mat3 A = Mat3::Zero(), K = Mat3::Zero();
-    int count = 0;
-    for (int k = near_start[ii]; k < near_start[ii + 1]; ++k) {
-      const int j = near[k].j;
-      const Vec3 &xij = near[k].xij, &grad = near[k].grad;
-      const double Vj = data[kData * j + 6];
-      const Vec3 vji(v[j][0] - v[i][0], v[j][1] - v[i][1], v[j][2] - v[i][2]);
-      A += Vj * vji * grad.transpose();
-      if (correction) K -= Vj * xij * grad.transpose();    // only the corrected gradient needs it
-      ++count;
+  if (advance) {
+    sum_velocity_gradients();
+    for (int ii = 0; ii < lists.inum(); ++ii) {
+      const int i = lists.atom(ii);
+      const double *si = &sums[kSums * i];
+      Mat3 A, K;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+          A(a, b) = si[3 * a + b];
+          K(a, b) = si[9 + 3 * a + b];
+        }
+      // the corrected gradient is exact for a linear field; the plain one is the force's conjugate,
+      // so that the forces' work equals the stress power (energy conserved; doc/pair_crushable_sph.rst)
+      const int count = static_cast<int>(si[18]);
+      elements->update_particle(i, correction ? crushable::corrected_velocity_gradient(A, K, count) : A);
+      fill(i);
     }
-    // the corrected gradient is exact for a linear field; the plain one is the force's conjugate,
-    // so that the forces' work equals the stress power (energy conserved; doc/pair_crushable_sph.rst)
-    elements->update_particle(i, correction ? crushable::corrected_velocity_gradient(A, K, count) : A);
-    fill(i);
+    comm->forward_comm(this);
   }
-  if (advance) comm->forward_comm(this);
 
-  // 2. forces, artificial viscosity, stable step
-  double dissipated = 0.0, dt_min = std::numeric_limits<double>::infinity();
+  // 2. forces and artificial viscosity, both sides of each pair (LAMMPS sums the ghosts' forces
+  // on their owners, newton on); the largest relative speed of each particle for its stable step
+  double dissipated = 0.0;
   const double dt = update->dt;
+  double **v = atom->v, **f = atom->f;
   for (int ii = 0; ii < lists.inum(); ++ii) {
     const int i = lists.atom(ii);
     const double *di = &data[kData * i];
     const Mat3 si = crushable::from_voigt(di);
     Vec3 fi = Vec3::Zero();
-    double vmax2 = 0.0;
     for (int k = near_start[ii]; k < near_start[ii + 1]; ++k) {
       const int j = near[k].j;
       const Vec3 &xij = near[k].xij, &grad = near[k].grad;
@@ -278,36 +330,79 @@ void PairCrushableSph::compute(int eflag, int vflag)
         q = rho * (-alpha * 0.5 * (di[8] + dj[8]) * mu + beta * mu * mu);
       }
       const double vv = di[6] * dj[6];
-      fi += vv * ((si + sj) * grad - q * grad);
-      dissipated += 0.5 * dt * vv * q * vij.dot(grad);
-      vmax2 = std::max(vmax2, vij.squaredNorm());
+      const Vec3 fij = vv * ((si + sj) * grad - q * grad);
+      fi += fij;
+      for (int d = 0; d < 3; ++d) f[j][d] -= fij[d];
+      // the pair's viscous work over the step, dt q_ij V_i V_j v_ij . grad_i W_ij (the same from
+      // either side)
+      dissipated += dt * vv * q * vij.dot(grad);
+      const double v2 = vij.squaredNorm();
+      vmax2[i] = std::max(vmax2[i], v2);
+      vmax2[j] = std::max(vmax2[j], v2);
     }
     for (int d = 0; d < 3; ++d) f[i][d] += fi[d];
-    // CFL: 0.6 h / (c + |v_ij|); with fix crushable/tet's dt/safety 0.5, Monaghan's 0.3
-    dt_min = std::min(dt_min, 0.6 * di[9] / (di[8] + std::sqrt(vmax2)));
   }
   if (advance) elements->add_particle_dissipation(dissipated);
+  // CFL: 0.6 h / (c + |v_ij|); with fix crushable/tet's dt/safety 0.5, Monaghan's 0.3. Each pair
+  // is seen on one rank, which knows both particles (a ghost's h and c came with the forward
+  // communication), so the smallest over all ranks of the steps of their local and ghost
+  // particles is the smallest over the particles' whole neighbourhoods.
+  double dt_min = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < nall; ++i)
+    if (particle_body[i] >= 0) {
+      const double *di = &data[kData * i];
+      dt_min = std::min(dt_min, 0.6 * di[9] / (di[8] + std::sqrt(vmax2[i])));
+    }
   elements->report_particle_time_step(dt_min);
 }
 
+// Forward: this step's data of the particles among the atoms sent (the receiver knows which of its
+// ghosts are particles: their masks came with the conversions' communication).
 int PairCrushableSph::pack_forward_comm(int n, int *list_, double *buf, int, int *)
 {
   int m = 0;
-  for (int k = 0; k < n; ++k)
-    for (int c = 0; c < comm_size; ++c) buf[m++] = data[kData * list_[k] + c];
+  for (int k = 0; k < n; ++k) {
+    const int i = list_[k];
+    if (particle_body[i] < 0) continue;
+    for (int c = 0; c < comm_size; ++c) buf[m++] = data[kData * i + c];
+  }
   return m;
 }
 
 void PairCrushableSph::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
-  for (int k = first; k < first + n; ++k)
+  for (int k = first; k < first + n; ++k) {
+    if (particle_body[k] < 0) continue;
     for (int c = 0; c < comm_size; ++c) data[kData * k + c] = buf[m++];
+  }
+}
+
+// Reverse: the ghost particles' shares of the velocity gradient sums, added on their owners.
+int PairCrushableSph::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int k = first; k < first + n; ++k) {
+    if (particle_body[k] < 0) continue;
+    for (int c = 0; c < kSums; ++c) buf[m++] = sums[kSums * k + c];
+  }
+  return m;
+}
+
+void PairCrushableSph::unpack_reverse_comm(int n, int *list_, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; ++k) {
+    const int i = list_[k];
+    if (particle_body[i] < 0) continue;
+    for (int c = 0; c < kSums; ++c) sums[kSums * i + c] += buf[m++];
+  }
 }
 
 double PairCrushableSph::memory_usage()
 {
-  return static_cast<double>(data.capacity() + reach.capacity()) * sizeof(double) + lists.memory_usage() +
+  return static_cast<double>(data.capacity() + sums.capacity() + vmax2.capacity() + reach.capacity()) *
+             sizeof(double) + lists.memory_usage() +
          static_cast<double>(particle_body.capacity() * sizeof(int)) +
          static_cast<double>(near.capacity() * sizeof(Near) + near_start.capacity() * sizeof(int));
 }

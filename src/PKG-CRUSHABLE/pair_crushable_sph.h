@@ -36,6 +36,8 @@ class PairCrushableSph : public Pair {
   double radii2cut(double ri, double rj) override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
 
  private:
@@ -51,7 +53,11 @@ class PairCrushableSph : public Pair {
   std::vector<double> data;
   static constexpr int kData = 10;
   int comm_size;               // values the next forward communication carries
-  CrushableNeighbourLists lists;    // of the particles
+  // per local+ghost particle, this step: the kernel sums A (9), K (9) and the neighbour count
+  std::vector<double> sums;
+  static constexpr int kSums = 19;
+  std::vector<double> vmax2;   // largest |v_i - v_j|^2 over the pairs of each particle seen here
+  CrushableNeighbourLists lists{crushable::Sides::once};    // of the particles, each pair once
   std::vector<double> reach;   // their smoothing lengths h (-1: not a particle), for the lists
   struct Near {
     int j;
@@ -67,6 +73,7 @@ class PairCrushableSph : public Pair {
   bool kernel_gradient(int i, int j, Eigen::Vector3d &xij, double &r, Eigen::Vector3d &grad) const;
   void fill(int i);
   void find_near();
+  void sum_velocity_gradients();
 };
 
 }    // namespace LAMMPS_NS

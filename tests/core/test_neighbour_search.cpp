@@ -5,6 +5,7 @@
 #include "gtest/gtest.h"
 
 #include <algorithm>
+#include <map>
 #include <random>
 #include <set>
 #include <vector>
@@ -19,21 +20,23 @@ struct Cloud {
   std::vector<char> owned;
 };
 
-// neighbours of every owned point by testing all pairs
-std::vector<std::set<int>> all_pairs(const Cloud &c, double skin)
+// neighbours of every owned point by testing all pairs (none of the same group of apart)
+std::vector<std::set<int>> all_pairs(const Cloud &c, double skin, const std::vector<int> *apart = nullptr)
 {
   std::vector<std::set<int>> lists(c.x.size());
   for (std::size_t p = 0; p < c.x.size(); ++p)
     for (std::size_t q = 0; q < c.x.size(); ++q) {
       const double cut = c.reach[p] + c.reach[q] + skin;
+      if (apart && (*apart)[p] >= 0 && (*apart)[p] == (*apart)[q]) continue;
       if (p != q && c.owned[p] && (c.x[p] - c.x[q]).squaredNorm() <= cut * cut) lists[p].insert(static_cast<int>(q));
     }
   return lists;
 }
 
-void expect_same_lists(const crushable::NeighbourSearch &search, const Cloud &c, double skin)
+void expect_same_lists(const crushable::NeighbourSearch &search, const Cloud &c, double skin,
+                       const std::vector<int> *apart = nullptr)
 {
-  const auto expected = all_pairs(c, skin);
+  const auto expected = all_pairs(c, skin, apart);
   std::size_t total = 0;
   for (std::size_t p = 0; p < c.x.size(); ++p) {
     const int *list = search.neighbours(static_cast<int>(p));
@@ -204,4 +207,100 @@ TEST(NeighbourSearch, BipartiteListsMatchAllPairs)
   search.add_bipartite(c.x, c.reach, c.owned, query, target, skin, first, became);
   // the new pairs are those within the skin given to the extension (the same here)
   expect_bipartite(search, n, skin);
+}
+
+// Half lists (Sides::once) on two "ranks" that each own half of a cloud and see the other half as
+// ghosts: every pair within range is listed exactly once over both ranks, before and after points
+// join, and a pair of two owned points on the rank that owns both.
+TEST(NeighbourSearch, HalfListsListEveryPairOnceOverRanks)
+{
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int n = 1500, first_added = 1400;
+  std::vector<Vec3> x;
+  std::vector<double> reach;
+  for (int p = 0; p < n; ++p) {
+    // a lattice plane z = const for some, so that the rule's tie-breaks on y and x are exercised
+    const double z = p % 5 == 0 ? 0.005 : 0.01 * u(rng);
+    x.emplace_back(0.02 * u(rng), 0.02 * u(rng), z);
+    reach.push_back(2e-4 + 6e-4 * u(rng));
+  }
+  const double skin = 3e-4;
+  std::set<std::pair<int, int>> expected;
+  for (int p = 0; p < n; ++p)
+    for (int q = p + 1; q < n; ++q) {
+      const double cut = reach[p] + reach[q] + skin;
+      if ((x[p] - x[q]).squaredNorm() <= cut * cut) expected.emplace(p, q);
+    }
+  ASSERT_GT(expected.size(), 1000u);
+  auto listed_once = [&](int np) {
+    std::map<std::pair<int, int>, int> seen;
+    for (int rank = 0; rank < 2; ++rank) {
+      std::vector<char> owned(np);
+      for (int p = 0; p < np; ++p) owned[p] = (x[p][0] < 0.01) == (rank == 0);
+      crushable::NeighbourSearch search;
+      std::vector<Vec3> xs(x.begin(), x.begin() + first_added);
+      std::vector<double> rs(reach.begin(), reach.begin() + first_added);
+      std::vector<char> os(owned.begin(), owned.begin() + first_added);
+      search.build(xs, rs, os, skin, crushable::Sides::once);
+      if (np > first_added) {
+        xs.assign(x.begin(), x.begin() + np);
+        rs.assign(reach.begin(), reach.begin() + np);
+        os = owned;
+        search.add(xs, rs, os, skin, first_added, crushable::Sides::once);
+      }
+      for (int p = 0; p < np; ++p)
+        for (int k = 0; k < search.count(p); ++k) {
+          const int q = search.neighbours(p)[k];
+          EXPECT_TRUE(owned[p]) << "a ghost has a list";
+          ++seen[{std::min(p, q), std::max(p, q)}];
+        }
+    }
+    std::size_t count = 0;
+    for (const auto &pq : expected) {
+      if (pq.second >= np) continue;
+      ++count;
+      EXPECT_EQ(seen[pq], 1) << "pair " << pq.first << " " << pq.second;
+    }
+    EXPECT_EQ(seen.size(), count);    // and nothing out of range
+  };
+  listed_once(first_added);
+  listed_once(n);
+}
+
+// Groups kept apart (the bodies, for the contact with SPH): no pair of one group is listed, pairs of
+// two groups and of a point in no group (-1) are, after a build and after points joined.
+TEST(NeighbourSearch, GroupsKeptApartMatchAllPairs)
+{
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Cloud c;
+  std::vector<int> apart;
+  for (int p = 0; p < 1500; ++p) {
+    c.x.emplace_back(0.02 * u(rng), 0.02 * u(rng), 0.01 * u(rng));
+    c.reach.push_back(2e-4 + 8e-4 * u(rng));
+    c.owned.push_back(u(rng) < 0.8);
+    apart.push_back(static_cast<int>(3.0 * u(rng)) - 1);    // -1, 0 or 1
+  }
+  const double skin = 3e-4;
+  crushable::NeighbourSearch search;
+  search.build(c.x, c.reach, c.owned, skin, crushable::Sides::both, &apart);
+  expect_same_lists(search, c, skin, &apart);
+  // points joining in two batches
+  Cloud part = c;
+  std::vector<int> part_apart(apart.begin(), apart.begin() + 1400);
+  part.x.resize(1400);
+  part.reach.resize(1400);
+  part.owned.resize(1400);
+  search.build(part.x, part.reach, part.owned, skin, crushable::Sides::both, &part_apart);
+  for (int p = 1400; p < 1500; ++p) {
+    part.x.push_back(c.x[p]);
+    part.reach.push_back(c.reach[p]);
+    part.owned.push_back(c.owned[p]);
+    part_apart.push_back(apart[p]);
+  }
+  search.add(part.x, part.reach, part.owned, skin, 1400, crushable::Sides::both, &part_apart);
+  expect_same_lists(search, part, skin, &part_apart);
+  apart.pop_back();
+  EXPECT_THROW(search.build(c.x, c.reach, c.owned, skin, crushable::Sides::both, &apart), std::invalid_argument);
 }

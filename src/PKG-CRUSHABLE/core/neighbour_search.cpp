@@ -135,13 +135,42 @@ void make_levels(const std::vector<Eigen::Vector3d> &x, const std::vector<double
     if (!level.points.empty()) level.bin(x, skin);
 }
 
+// The half-list rule of Sides::once: does the separation d = x_q - x_p point "up"?
+bool points_up(const Eigen::Vector3d &d)
+{
+  if (d[2] != 0.0) return d[2] > 0.0;
+  if (d[1] != 0.0) return d[1] > 0.0;
+  return d[0] > 0.0;
+}
+
+// Points p and q in the same group of `apart` (never paired).
+bool same_group(const std::vector<int> *apart, int p, int q)
+{
+  return apart && (*apart)[p] >= 0 && (*apart)[p] == (*apart)[q];
+}
+
 }    // namespace
 
-void NeighbourSearch::check(const std::vector<Eigen::Vector3d> &x, const std::vector<double> &reach,
-                            const std::vector<char> &owned, double skin) const
+void NeighbourSearch::keep(const std::vector<Eigen::Vector3d> &x, const std::vector<char> &owned, int p, int q,
+                           Sides sides)
 {
-  if (reach.size() != x.size() || owned.size() != x.size() || !(skin >= 0.0))
-    throw std::invalid_argument("neighbour search: positions, reaches and owned flags differ in size, or skin < 0");
+  if (sides == Sides::both) {
+    if (owned[p]) found.emplace_back(p, q);
+    if (owned[q]) found.emplace_back(q, p);
+  } else if (owned[p] && owned[q]) {
+    found.emplace_back(p, q);
+  } else if (owned[p]) {
+    if (points_up(x[q] - x[p])) found.emplace_back(p, q);
+  } else if (points_up(x[p] - x[q])) {
+    found.emplace_back(q, p);
+  }
+}
+
+void NeighbourSearch::check(const std::vector<Eigen::Vector3d> &x, const std::vector<double> &reach,
+                            const std::vector<char> &owned, double skin, const std::vector<int> *apart) const
+{
+  if (reach.size() != x.size() || owned.size() != x.size() || (apart && apart->size() != x.size()) || !(skin >= 0.0))
+    throw std::invalid_argument("neighbour search: positions, reaches, owned flags and groups differ in size, or skin < 0");
   for (double r : reach)
     if (!(r >= 0.0) || !std::isfinite(r)) throw std::invalid_argument("neighbour search: a reach is negative or not finite");
   for (const auto &xp : x)
@@ -149,9 +178,9 @@ void NeighbourSearch::check(const std::vector<Eigen::Vector3d> &x, const std::ve
 }
 
 void NeighbourSearch::build(const std::vector<Eigen::Vector3d> &x, const std::vector<double> &reach,
-                            const std::vector<char> &owned, double skin)
+                            const std::vector<char> &owned, double skin, Sides sides, const std::vector<int> *apart)
 {
-  check(x, reach, owned, skin);
+  check(x, reach, owned, skin, apart);
   const int np = static_cast<int>(x.size());
   std::vector<int> level_of;
   Level levels[kLevels];
@@ -167,11 +196,10 @@ void NeighbourSearch::build(const std::vector<Eigen::Vector3d> &x, const std::ve
       if (level.points.empty()) continue;
       level.for_each_near(x[p], reach[p] + level.rmax + skin, [&](int q) {
         if (k == kp && q <= p) return;
-        if (!owned[p] && !owned[q]) return;
+        if ((!owned[p] && !owned[q]) || same_group(apart, p, q)) return;
         const double cut = reach[p] + reach[q] + skin;
         if ((x[p] - x[q]).squaredNorm() > cut * cut) return;
-        if (owned[p]) found.emplace_back(p, q);
-        if (owned[q]) found.emplace_back(q, p);
+        keep(x, owned, p, q, sides);
       });
     }
   }
@@ -181,20 +209,20 @@ void NeighbourSearch::build(const std::vector<Eigen::Vector3d> &x, const std::ve
 }
 
 void NeighbourSearch::add(const std::vector<Eigen::Vector3d> &x, const std::vector<double> &reach,
-                          const std::vector<char> &owned, double skin, int first_new)
+                          const std::vector<char> &owned, double skin, int first_new, Sides sides,
+                          const std::vector<int> *apart)
 {
-  check(x, reach, owned, skin);
+  check(x, reach, owned, skin, apart);
   const int np = static_cast<int>(x.size());
   if (first_new != points() || first_new > np)
     throw std::invalid_argument("neighbour search: the points to add do not follow the listed ones");
   found.clear();
   for (int p = first_new; p < np; ++p)
     for (int q = 0; q < p; ++q) {
-      if (!owned[p] && !owned[q]) continue;
+      if ((!owned[p] && !owned[q]) || same_group(apart, p, q)) continue;
       const double cut = reach[p] + reach[q] + skin;
       if ((x[p] - x[q]).squaredNorm() > cut * cut) continue;
-      if (owned[p]) found.emplace_back(p, q);
-      if (owned[q]) found.emplace_back(q, p);
+      keep(x, owned, p, q, sides);
     }
   make_lists(np);
 }

@@ -14,18 +14,28 @@
 
 namespace crushable {
 
+// Which sides of a pair list it. both: each owned side (full lists). once: one side over all ranks
+// (half lists, for pairs that apply both forces of a pair, as LAMMPS's newton-on half lists): a pair
+// of two owned points on one of them; an owned point and a ghost on the owned one only when the
+// ghost lies above it (x_ghost - x_owned first nonzero in z, y, x positive). The rank that owns the
+// ghost sees the same pair the other way round, with the opposite separation, and leaves it out.
+enum class Sides { both, once };
+
 class NeighbourSearch {
  public:
   // Lists for the owned points (owned[p] != 0); their neighbours may be owned or not (ghosts).
-  // reach[p] >= 0; skin >= 0. Every pair within range is listed on each owned side.
+  // reach[p] >= 0; skin >= 0. Every pair within range is listed on the sides `sides` says, except
+  // pairs of points in the same group, apart[p] == apart[q] >= 0 (no apart: every pair).
   void build(const std::vector<Eigen::Vector3d> &x, const std::vector<double> &reach,
-             const std::vector<char> &owned, double skin);
+             const std::vector<char> &owned, double skin, Sides sides = Sides::both,
+             const std::vector<int> *apart = nullptr);
   // Points that joined since the last build (they are points first_new .. x.size()-1; the earlier
   // ones are the same points as then, at the positions of x): their pairs with every point, and
   // with each other, are added to the lists, by a direct scan (cheap for a few points; the erosion
   // of a few elements per step would otherwise rebuild everything every step).
   void add(const std::vector<Eigen::Vector3d> &x, const std::vector<double> &reach,
-           const std::vector<char> &owned, double skin, int first_new);
+           const std::vector<char> &owned, double skin, int first_new, Sides sides = Sides::both,
+           const std::vector<int> *apart = nullptr);
   // Bipartite lists: for each owned query point (query[p] != 0), the target points (target[q] != 0)
   // within range, and nothing else (a point may be both: not its own neighbour). Queries that are
   // not targets are never scanned for, so only the targets are binned.
@@ -49,8 +59,10 @@ class NeighbourSearch {
   std::vector<int> neighbour;
   std::vector<std::pair<int, int>> found;    // scratch: each pair once, (larger reach, other)
   void check(const std::vector<Eigen::Vector3d> &x, const std::vector<double> &reach,
-             const std::vector<char> &owned, double skin) const;
+             const std::vector<char> &owned, double skin, const std::vector<int> *apart = nullptr) const;
   void make_lists(int np);    // CSR of `found`, appended to the lists kept in offsets/neighbour
+  // the pair p, q (in range, at least one owned) into `found` on the sides `sides` says
+  void keep(const std::vector<Eigen::Vector3d> &x, const std::vector<char> &owned, int p, int q, Sides sides);
 };
 
 }    // namespace crushable

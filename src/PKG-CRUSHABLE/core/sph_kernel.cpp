@@ -6,23 +6,11 @@
 
 namespace crushable {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
-
 double cubic_spline(double r, double h)
 {
-  const double q = r / h, norm = 1.0 / (kPi * h * h * h);
+  const double q = r / h, norm = 1.0 / (kKernelPi * h * h * h);
   if (q < 1.0) return norm * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
   if (q < 2.0) return norm * 0.25 * (2.0 - q) * (2.0 - q) * (2.0 - q);
-  return 0.0;
-}
-
-double cubic_spline_derivative(double r, double h)
-{
-  const double q = r / h, norm = 1.0 / (kPi * h * h * h * h);
-  if (q < 1.0) return norm * (-3.0 * q + 2.25 * q * q);
-  if (q < 2.0) return -norm * 0.75 * (2.0 - q) * (2.0 - q);
   return 0.0;
 }
 
