@@ -70,6 +70,8 @@ PairCrushableContact::PairCrushableContact(LAMMPS *lmp) :
   comm_forward = 5;
   finitecutflag = 1;    // inputs may still say 'neighbor multi' with 'collection/interval'
   no_virial_fdotr_compute = 1;    // forces go to the nodes, not to the atoms x f refers to
+  nextra = kCounters;
+  pvector = new double[kCounters]();
 }
 
 PairCrushableContact::~PairCrushableContact()
@@ -81,6 +83,7 @@ PairCrushableContact::~PairCrushableContact()
     memory->destroy(cutsq);
     memory->destroy(estar);
   }
+  delete[] pvector;
 }
 
 void PairCrushableContact::allocate()
@@ -465,6 +468,7 @@ void PairCrushableContact::find_surface_contacts(int ii)
     if (dx * dx + dy * dy + dz * dz >= reach * reach) continue;    // out of reach of its faces
     const ElementGeometry *g = element_geometry(j);
     if (!g || g->faces == 0) continue;
+    pvector[kFaceTests] += 1.0;
     surface[body(j)].offer(g->xn, g->faces, static_cast<int>(offered.size()));
     offered.push_back(j);
   }
@@ -582,6 +586,7 @@ void PairCrushableContact::particle_on_surfaces(int ii, double *fi, double &dt_m
 
 void PairCrushableContact::compute(int eflag, int vflag)
 {
+  const double start = MPI_Wtime();
   ev_init(eflag, vflag);
   missing_node = 0;
   gather_radii();
@@ -616,6 +621,7 @@ void PairCrushableContact::compute(int eflag, int vflag)
     for (int jj = 0; jj < lists.count(ii); ++jj) {
       const int j = jlist[jj];
       if (particle_i != static_cast<bool>(atom->mask[j] & particles_bit) || !in_contact_set(i, j)) continue;
+      pvector[kPinballPairs] += 1.0;
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
       const double rij = reach(i, j);
@@ -651,6 +657,7 @@ void PairCrushableContact::compute(int eflag, int vflag)
   elements->report_contact_time_step(dt_min);
   elements->report_contact_overlap(overlap);
   elements->report_contact_energy(potential);
+  pvector[kSeconds] += MPI_Wtime() - start;
   int missing = missing_node, any = 0;
   MPI_Allreduce(&missing, &any, 1, MPI_INT, MPI_MAX, world);
   if (any > 0)

@@ -57,6 +57,9 @@ class PairCrushableContact : public Pair, public CrushableConversionListener {
   CrushableSurfaceLists surface_lists;          // particles against surface elements
   std::vector<double> surface_reach;            // their reaches, for those lists
   std::vector<char> is_query, is_target;
+  // pvector (compute pair crushable/contact), cumulative on this rank: seconds in compute(),
+  // pinball pairs examined, particle - element face tests
+  enum Counter { kSeconds, kPinballPairs, kFaceTests, kCounters };
 
 
   void allocate();

@@ -63,6 +63,8 @@ PairCrushableSph::PairCrushableSph(LAMMPS *lmp) :
   comm_reverse = kSums;
   no_virial_fdotr_compute = 1;
   finitecutflag = 1;    // inputs may still say 'neighbor multi' with 'collection/interval'
+  nextra = kCounters;
+  pvector = new double[kCounters]();
 }
 
 PairCrushableSph::~PairCrushableSph()
@@ -71,6 +73,7 @@ PairCrushableSph::~PairCrushableSph()
     memory->destroy(setflag);
     memory->destroy(cutsq);
   }
+  delete[] pvector;
 }
 
 void PairCrushableSph::allocate()
@@ -252,6 +255,7 @@ void PairCrushableSph::sum_velocity_gradients()
 
 void PairCrushableSph::compute(int eflag, int vflag)
 {
+  const double start = MPI_Wtime();
   ev_init(eflag, vflag);
   if (elements->particle_count() == 0) {    // nothing to search for, nothing to compute
     elements->report_particle_time_step(std::numeric_limits<double>::infinity());
@@ -282,6 +286,7 @@ void PairCrushableSph::compute(int eflag, int vflag)
     }
 
   find_near();
+  pvector[kPairs] += static_cast<double>(near.size());
   // 1. velocity gradient and material update of the local particles; at the set-up of a run
   // (update->setupflag) only the forces of the stored stresses, as fix crushable/tet does
   const bool advance = update->setupflag == 0;
@@ -354,6 +359,7 @@ void PairCrushableSph::compute(int eflag, int vflag)
       dt_min = std::min(dt_min, 0.6 * di[9] / (di[8] + std::sqrt(vmax2[i])));
     }
   elements->report_particle_time_step(dt_min);
+  pvector[kSeconds] += MPI_Wtime() - start;
 }
 
 // Forward: this step's data of the particles among the atoms sent (the receiver knows which of its

@@ -58,6 +58,9 @@ class PairCrushableSph : public Pair {
   static constexpr int kSums = 19;
   std::vector<double> vmax2;   // largest |v_i - v_j|^2 over the pairs of each particle seen here
   CrushableNeighbourLists lists{crushable::Sides::once};    // of the particles, each pair once
+  // pvector (compute pair crushable/sph), cumulative on this rank: seconds in compute(), pairs
+  // within their support
+  enum Counter { kSeconds, kPairs, kCounters };
   std::vector<double> reach;   // their smoothing lengths h (-1: not a particle), for the lists
   struct Near {
     int j;

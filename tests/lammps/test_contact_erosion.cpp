@@ -232,9 +232,13 @@ TEST_F(ContactErosion, ProjectileThroughThinConcretePlate)
   command("fix pnve crushable_particles nve");
   command("velocity ball set 1000 0 0");
   command("compute e crushable_nodes crushable/energy tet");
-  command("thermo_style custom step c_e[4]");
+  // the pairs' counters (pvector): seconds, pinball pairs and face tests; seconds and SPH pairs
+  command("compute contact all pair crushable/contact");
+  command("compute sph all pair crushable/sph");
+  command("thermo_style custom step c_e[4] c_contact[1] c_contact[2] c_contact[3] c_sph[1] c_sph[2]");
   for (const auto &l : kTotals) command(l);
   command("run 0 post no");
+  EXPECT_EQ(equal_variable("c_sph[2]"), 0.0) << "SPH pairs before the first particle";
   const double m0 = equal_variable("v_mtot"), px0 = equal_variable("v_px");
   double overlap = 0.0;    // the contact's largest overlap, sampled every 20 steps
   for (int chunk = 0; chunk < 30; ++chunk) {
@@ -246,6 +250,13 @@ TEST_F(ContactErosion, ProjectileThroughThinConcretePlate)
   EXPECT_LT(vx, 1000.0);
   EXPECT_GT(vx, 500.0);
   EXPECT_GT(equal_variable("f_tet[10]"), 100.0) << "too few particles";
+  // the counters grew: the sphere's and the plate's pinballs met, particles met faces, and SPH
+  // pairs were summed, in measurable time
+  for (const char *c : {"c_contact[1]", "c_contact[2]", "c_contact[3]", "c_sph[1]", "c_sph[2]"})
+    EXPECT_GT(equal_variable(c), 0.0) << c;
+  std::printf("[ perforate] contact %.3f s for %.0f pinball pairs and %.0f face tests; SPH %.3f s for %.0f pairs\n",
+              equal_variable("c_contact[1]"), equal_variable("c_contact[2]"), equal_variable("c_contact[3]"),
+              equal_variable("c_sph[1]"), equal_variable("c_sph[2]"));
   EXPECT_NEAR(equal_variable("v_mtot"), m0, 1e-13 * m0);
   EXPECT_NEAR(equal_variable("v_px"), px0, 1e-12 * px0);
   const double balance = equal_variable("c_e[4]");
