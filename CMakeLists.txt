@@ -50,6 +50,28 @@ crushable_force_option(ENABLE_TESTING OFF)       # LAMMPS's own unit tests are n
 set(LAMMPS_SIZES smallbig CACHE STRING "LAMMPS integer sizes" FORCE)
 add_subdirectory(${LAMMPS_SOURCE_DIR}/cmake ${CMAKE_BINARY_DIR}/lammps-build)
 
+# ---- sanitizers for the project's own code (scripts/sanitize.sh): LAMMPS itself stays as built ----
+set(CRUSHABLE_SANITIZE "" CACHE STRING "Sanitizers for the core, plugin and tests, e.g. address,undefined")
+function(crushable_sanitize target)
+  if(CRUSHABLE_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=${CRUSHABLE_SANITIZE} -fno-sanitize-recover=all
+                                             -fno-omit-frame-pointer -g)
+    target_link_options(${target} PRIVATE -fsanitize=${CRUSHABLE_SANITIZE})
+  endif()
+endfunction()
+# bin/lmp is not sanitized: with a sanitized plugin it loads the sanitizers' runtimes first
+set(CRUSHABLE_LMP_ENV "")
+if(CRUSHABLE_SANITIZE)
+  set(runtimes "")
+  foreach(lib asan ubsan)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=lib${lib}.so
+                    OUTPUT_VARIABLE path OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND runtimes ${path})
+  endforeach()
+  list(JOIN runtimes ":" runtimes)
+  set(CRUSHABLE_LMP_ENV "LD_PRELOAD=\"${runtimes}\"; export LD_PRELOAD")
+endif()
+
 # ---- the package --------------------------------------------------------------------------------
 add_subdirectory(src/PKG-CRUSHABLE)
 

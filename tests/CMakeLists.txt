@@ -58,6 +58,7 @@ add_executable(test_core
 )
 target_link_libraries(test_core PRIVATE crushable_core GTest::gmock GTest::gtest GTest::gtest_main)
 crushable_test_defs(test_core)
+crushable_sanitize(test_core)
 add_test(NAME core COMMAND test_core)
 set_tests_properties(core PROPERTIES FIXTURES_REQUIRED gmsh_meshes)
 
@@ -77,6 +78,7 @@ target_link_libraries(test_lammps PRIVATE lammps crushable_core GTest::gmock GTe
 target_compile_definitions(test_lammps PRIVATE CRUSHABLE_PLUGIN_FILE="$<TARGET_FILE:crushableplugin>"
                            CRUSHABLE_POTENTIALS="${PROJECT_SOURCE_DIR}/potentials")
 crushable_test_defs(test_lammps)
+crushable_sanitize(test_lammps)
 add_dependencies(test_lammps crushableplugin)
 
 set(MPI_ROOT_FLAGS "")

@@ -30,11 +30,13 @@ target_include_directories(crushable_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crushable_core PUBLIC Eigen3::Eigen)
 set_target_properties(crushable_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(crushable_core PRIVATE -Wall -Wextra -Wpedantic)
+crushable_sanitize(crushable_core)
 
 # ---- the material-point driver (doc/materials.md) ----
 add_executable(crushable-material-point tools/crushable_material_point.cpp)
 target_link_libraries(crushable-material-point PRIVATE crushable_core)
 set_target_properties(crushable-material-point PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+crushable_sanitize(crushable-material-point)
 
 # ---- plugin: LAMMPS styles, loaded by 'plugin load' or from LAMMPS_PLUGIN_PATH ----
 # The plugin links the liblammps target only for its include paths, defines (LAMMPS_SMALLBIG ...),
@@ -59,6 +61,7 @@ add_library(crushableplugin MODULE
 )
 target_link_libraries(crushableplugin PRIVATE crushable_core lammps)
 target_compile_options(crushableplugin PRIVATE -Wall -Wextra)
+crushable_sanitize(crushableplugin)
 set_target_properties(crushableplugin PROPERTIES
   PREFIX ""
   SUFFIX ".so"

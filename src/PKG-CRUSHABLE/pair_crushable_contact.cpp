@@ -242,8 +242,10 @@ void PairCrushableContact::gather_radii()
 }
 
 // Distance of element i's farthest node from their centroid (local or ghost), 0 if a node is not
-// on this rank.
-double PairCrushableContact::element_extent(int i) const
+// on this rank; the carrier moves to that centroid, as in gather_radii (a ghost carrier's position
+// is its owner's from before this step's move, and find_surface_contacts bounds the distance of
+// the element's points by the carrier's).
+double PairCrushableContact::element_extent(int i)
 {
   double **x = atom->x;
   const int *tags = atom->iarray[nodes_index][i];
@@ -254,7 +256,9 @@ double PairCrushableContact::element_extent(int i) const
     node[k] = domain->closest_image(i, m);
   }
   double c[3];
-  return centroid_and_extent(x, node, c);
+  const double e = centroid_and_extent(x, node, c);
+  for (int d = 0; d < 3; ++d) x[i][d] = c[d];
+  return e;
 }
 
 // The nodes of element j (local or ghost; the images nearest to it), their positions, and its free
@@ -458,18 +462,34 @@ void PairCrushableContact::find_surface_contacts(int ii)
   surface.resize(nbodies);
   for (int b = 0; b < nbodies; ++b) surface[b].reset(c);
   offered.clear();
+  candidates.clear();
   const double skin = neighbor->skin;
   const int *jlist = surface_lists.neighbours(ii);
+  double max_extent = 0.0;
   for (int jj = 0; jj < surface_lists.count(ii); ++jj) {
     const int j = jlist[jj];
     if (!(atom->mask[j] & elements_bit) || !in_contact_set(i, j)) continue;    // j a particle now
     const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-    const double reach = atom->radius[i] + extent[j] + skin;
-    if (dx * dx + dy * dy + dz * dz >= reach * reach) continue;    // out of reach of its faces
+    const double d2 = dx * dx + dy * dy + dz * dz, reach = atom->radius[i] + extent[j] + skin;
+    if (d2 >= reach * reach) continue;    // out of reach of its faces
+    // no point of the element is nearer to c than its centroid's distance less its extent
+    candidates.push_back({std::sqrt(d2) - extent[j], j});
+    max_extent = std::max(max_extent, extent[j]);
+  }
+  // nearest first, so that the elements whose every point lies beyond the nearest face found so far
+  // are left out: their faces could not change the distance, its sign or its gradient (each face
+  // test costs a closest point; most of the elements within reach are such)
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate &a, const Candidate &b) {
+    return a.lower_bound < b.lower_bound || (a.lower_bound == b.lower_bound && a.j < b.j);
+  });
+  for (const Candidate &cand : candidates) {
+    const int j = cand.j;
+    crushable::FreeSurfaceDistance &nearest = surface[body(j)];
+    if (nearest.beyond(cand.lower_bound, 2.0 * max_extent)) continue;    // edges <= 2 extents
     const ElementGeometry *g = element_geometry(j);
     if (!g || g->faces == 0) continue;
     pvector[kFaceTests] += 1.0;
-    surface[body(j)].offer(g->xn, g->faces, static_cast<int>(offered.size()));
+    nearest.offer(g->xn, g->faces, static_cast<int>(offered.size()));
     offered.push_back(j);
   }
   for (int b = 0; b < nbodies; ++b) {

@@ -70,7 +70,7 @@ class PairCrushableContact : public Pair, public CrushableConversionListener {
   double energy(int i, int j, double delta) const;
   double surface_energy(int i, int b, double delta) const;
   int element_type(int b) const;    // atom type of body b's elements
-  double element_extent(int i) const;
+  double element_extent(int i);
   bool element_nodes(int j, int node[4], Eigen::Vector3d x[4], unsigned &free_faces);
   double surface_energy_at(int i, int b, bool found, double s) const;
   void particle_on_surfaces(int ii, double *fi, double &dt_min, double &overlap, double &potential);
@@ -97,6 +97,11 @@ class PairCrushableContact : public Pair, public CrushableConversionListener {
   void find_surface_contacts(int ii);
   double surface_energy_of(int ii) const;
   std::vector<int> offered;                // scratch: the elements offered to the surfaces
+  struct Candidate {
+    double lower_bound;    // no point of element j is nearer to the particle (m)
+    int j;
+  };
+  std::vector<Candidate> candidates;       // scratch: the elements within reach of a particle
   std::vector<crushable::FreeSurfaceDistance> surface;
   bool in_contact_set(int i, int j) const;
   void gather_radii();

@@ -1,12 +1,16 @@
 // The signed distance of a particle's centre to a body's free surface (core/free_surface_distance.h):
 // the nearest point of a triangle against brute-force sampling, the distance above a face, off an
-// edge and a corner, inside an element and inside the body beside it, and the gradients that make
-// the contact force conservative, against finite differences.
+// edge and a corner, inside an element and inside the body beside it, the gradients that make
+// the contact force conservative, against finite differences, and the cull of far tetrahedra.
 #include "core/free_surface_distance.h"
+#include "core/tet_adjacency.h"
 
 #include "gtest/gtest.h"
 
+#include <algorithm>
 #include <random>
+#include <utility>
+#include <vector>
 
 using Vec3 = Eigen::Vector3d;
 using crushable::closest_point_weights;
@@ -193,4 +197,93 @@ TEST(FreeSurfaceDistance, GradientsMatchFiniteDifferences)
       }
     }
   }
+}
+
+// The cull of pair crushable/contact: offering the tetrahedra nearest-first and leaving out those
+// `beyond` the nearest face found so far gives the same distance, sign, direction and nearest
+// point as offering every one, over a jittered block of 5 x 5 x 5 cubes of 6 tetrahedra each with
+// its boundary faces free, at points inside, outside, near edges and corners and on the nodes.
+TEST(FreeSurfaceDistance, LeavingOutTetrahedraBeyondTheNearestFaceChangesNothing)
+{
+  const int n = 5;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> jitter(-0.15, 0.15);
+  auto node = [&](int i, int j, int k) { return (i * (n + 1) + j) * (n + 1) + k; };
+  std::vector<Vec3> X((n + 1) * (n + 1) * (n + 1));
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j)
+      for (int k = 0; k <= n; ++k) {
+        const bool inner = i > 0 && i < n && j > 0 && j < n && k > 0 && k < n;
+        X[node(i, j, k)] = Vec3(i, j, k) + (inner ? Vec3(jitter(rng), jitter(rng), jitter(rng)) : Vec3::Zero());
+      }
+  // each cube in 6 tetrahedra around its diagonal from corner 0 to corner 7 (Kuhn's split)
+  const int paths[6][3] = {{1, 2, 4}, {1, 4, 2}, {2, 1, 4}, {2, 4, 1}, {4, 1, 2}, {4, 2, 1}};
+  std::vector<std::int64_t> tets;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k)
+        for (const auto &path : paths) {
+          int corner = 0;
+          tets.push_back(node(i, j, k));
+          for (int step : path) {
+            corner += step;
+            tets.push_back(node(i + (corner >> 2 & 1), j + (corner >> 1 & 1), k + (corner & 1)));
+          }
+        }
+  const auto across = crushable::tet_face_neighbours(tets);
+  struct Tet {
+    Vec3 x[4], centroid;
+    unsigned faces = 0;
+    double extent = 0.0;
+  };
+  std::vector<Tet> surface;
+  for (std::size_t e = 0; 4 * e < tets.size(); ++e) {
+    Tet t;
+    for (int k = 0; k < 4; ++k) {
+      t.x[k] = X[tets[4 * e + k]];
+      if (across[4 * e + k] < 0) t.faces |= 1u << k;
+    }
+    if (!t.faces) continue;
+    t.centroid = 0.25 * (t.x[0] + t.x[1] + t.x[2] + t.x[3]);
+    for (const Vec3 &xk : t.x) t.extent = std::max(t.extent, (xk - t.centroid).norm());
+    surface.push_back(t);
+  }
+  std::vector<Vec3> points;
+  std::uniform_real_distribution<double> around(-0.7, n + 0.7);
+  for (int m = 0; m < 400; ++m) points.emplace_back(around(rng), around(rng), around(rng));
+  for (int m = 0; m < 100; ++m)    // beside nodes: exact ties of the faces through them
+    points.push_back(X[m * 7 % X.size()] + 1e-3 * Vec3(jitter(rng), jitter(rng), jitter(rng)));
+  points.emplace_back(-0.3, -0.2, 2.5);                                  // off an edge
+  points.emplace_back(n + 0.1, n + 0.2, n + 0.3);                        // off a corner
+  int culled = 0, offered_all = 0;
+  for (const Vec3 &c : points) {
+    FreeSurfaceDistance all(c), some(c);
+    std::vector<std::pair<double, int>> order;
+    double max_extent = 0.0;
+    for (std::size_t e = 0; e < surface.size(); ++e) {
+      all.offer(surface[e].x, surface[e].faces, static_cast<int>(e));
+      order.emplace_back((c - surface[e].centroid).norm() - surface[e].extent, static_cast<int>(e));
+      max_extent = std::max(max_extent, surface[e].extent);
+    }
+    std::sort(order.begin(), order.end());
+    for (const auto &[lower_bound, e] : order) {
+      if (some.beyond(lower_bound, 2.0 * max_extent)) {
+        ++culled;
+        continue;
+      }
+      some.offer(surface[e].x, surface[e].faces, e);
+    }
+    offered_all += static_cast<int>(surface.size());
+    ASSERT_TRUE(all.found() && some.found());
+    EXPECT_EQ(some.s(), all.s()) << c.transpose();
+    EXPECT_NEAR((some.n() - all.n()).norm(), 0.0, 1e-12) << c.transpose();
+    Vec3 q_all = Vec3::Zero(), q_some = Vec3::Zero();
+    for (int k = 0; k < 4; ++k) {
+      q_all += all.weights()[k] * surface[all.element()].x[k];
+      q_some += some.weights()[k] * surface[some.element()].x[k];
+    }
+    EXPECT_NEAR((q_some - q_all).norm(), 0.0, 1e-12) << c.transpose();
+  }
+  // and the cull does its job: most tetrahedra are left out
+  EXPECT_GT(culled, 0.9 * offered_all);
 }

@@ -105,43 +105,53 @@ Volumetric volumetric_response(const ConcreteParameters &m, double JE, double c,
   return {porous_pressure_of_cbrt(m, c, phi), porous_tangent_of_cbrt(m, c, phi), elastic_strain_of_cbrt(c)};
 }
 
-// Porosity reached by a step whose trial elastic volume ratio is JE_trial, on the crush curve (N2):
+// Porosity reached by a step whose trial elastic volume ratio is JE_trial = c_trial^3, on the crush
+// curve (N2):
 // solve p(J^E(phi), phi) = p_crush(phi) for phi in [phi_old, phi_L], where compaction moves volume
 // from F^E into F^D: J^E(phi) = JE_trial (1 + phi) / (1 + phi_old), from (3) with F fixed.
 // The porous curve (18) is used up to and including phi_L: the cubic of (59) takes over only once
 // the material has locked (N6); the two differ by 0.2% there (doc/concrete.md).
-double crushed_porosity(const ConcreteParameters &m, double JE_trial, double phi_old)
+// Solved in u = ((1 + phi) / (1 + phi_old))^(1/3), the factor by which compaction scales F^E: then
+// (J^E)^(1/3) = c_trial u needs no cube root in the loop (the Newton steps' cube roots were most of
+// those of a crushing step). Returns phi, and u in vol_factor.
+double crushed_porosity(const ConcreteParameters &m, double c_trial, double phi_old, double &vol_factor)
 {
-  // g(phi) = p - p_crush and dg/dphi = -K_t/(1 + phi) + dp/dphi at fixed J^E - sigma_0/alpha_hat,
-  // with one cube root for both (this Newton loop took most of the cube roots of a crushing step)
+  // g(u) = p - p_crush and dg/du = dg/dphi dphi/du, dphi/du = 3 (1 + phi_old) u^2, with
+  // dg/dphi = -K_t/(1 + phi) + dp/dphi at fixed J^E - sigma_0/alpha_hat
   struct Residual {
     double g, dg;
   };
-  auto residual = [&](double phi) {
-    const double JE = JE_trial * (1.0 + phi) / (1.0 + phi_old);
-    const double c = std::cbrt(JE);
+  auto residual = [&](double u) {
+    const double phi = (1.0 + phi_old) * u * u * u - 1.0;
+    const double c = c_trial * u;
     const double x = -elastic_strain_of_cbrt(c);
     const double dp_dphi = (-m.K_E * x + m.K_1 * x + m.K_2 * x * x + m.K_3 * x * x * x) / (m.phi_L * c);
+    const double dg_dphi = -porous_tangent_of_cbrt(m, c, phi) / (1.0 + phi) + dp_dphi - m.sigma_0 / m.alpha_hat;
     return Residual{porous_pressure_of_cbrt(m, c, phi) - crush_curve_pressure(m, phi),
-                    -porous_tangent_of_cbrt(m, c, phi) / (1.0 + phi) + dp_dphi - m.sigma_0 / m.alpha_hat};
+                    dg_dphi * 3.0 * (1.0 + phi_old) * u * u};
   };
-  double a = phi_old, b = m.phi_L;
-  const Residual ra = residual(a);
-  if (residual(b).g >= 0.0) return m.phi_L;    // the step compacts the material fully: locked
+  const double u_locked = std::cbrt((1.0 + m.phi_L) / (1.0 + phi_old));
+  if (residual(u_locked).g >= 0.0) {    // the step compacts the material fully: locked
+    vol_factor = u_locked;
+    return m.phi_L;
+  }
+  vol_factor = 1.0;
+  const Residual ra = residual(1.0);
   if (ra.g <= 0.0) return phi_old;
-  // Newton from phi_old, kept inside the bracket [a, b] (g(a) > 0 > g(b)) by bisection
-  double phi = a;
+  // Newton from u = 1 (phi_old), kept inside the bracket [a, b] (g(a) > 0 > g(b)) by bisection
+  double a = 1.0, b = u_locked, u = a;
   Residual r = ra;
   for (int it = 0; it < 60; ++it) {
-    double next = r.dg < 0.0 ? phi - r.g / r.dg : 0.5 * (a + b);
+    double next = r.dg < 0.0 ? u - r.g / r.dg : 0.5 * (a + b);
     if (!(next > a && next < b)) next = 0.5 * (a + b);
-    phi = next;
-    r = residual(phi);
-    if (std::fabs(r.g) <= 1e-12 * m.p_L || b - a <= 1e-15) return phi;
-    if (r.g > 0.0) a = phi;
-    else b = phi;
+    u = next;
+    r = residual(u);
+    if (std::fabs(r.g) <= 1e-12 * m.p_L || b - a <= 4e-16) break;
+    if (r.g > 0.0) a = u;
+    else b = u;
   }
-  return phi;
+  vol_factor = u;
+  return std::clamp((1.0 + phi_old) * u * u * u - 1.0, phi_old, m.phi_L);    // against round-off
 }
 
 }    // namespace
@@ -213,12 +223,12 @@ ConcreteUpdate concrete_update(const ConcreteParameters &m, const Mat3 &L, doubl
   double phi = phi_old;
   const double c_trial = std::cbrt(JE_trial);
   double p_trial = compacted(m, phi_old) ? compacted_pressure(m, JE_trial) : porous_pressure_of_cbrt(m, c_trial, phi_old);
+  double vol_factor = 1.0;    // compaction's scaling of F^E
   if (!compacted(m, phi_old) && p_trial > crush_curve_pressure(m, phi_old))
-    phi = crushed_porosity(m, JE_trial, phi_old);
-  double vol_factor = 1.0;
+    phi = crushed_porosity(m, c_trial, phi_old, vol_factor);
   if (phi != phi_old) {
-    vol_factor = std::cbrt((1.0 + phi) / (1.0 + phi_old));
-    p_trial = concrete_pressure(m, JE_trial * (1.0 + phi) / (1.0 + phi_old), phi);
+    const double c = c_trial * vol_factor;
+    p_trial = compacted(m, phi) ? compacted_pressure(m, c * c * c) : porous_pressure_of_cbrt(m, c, phi);
   }
   const double p_new = st.failed ? std::max(p_trial, 0.0) : p_trial;
 

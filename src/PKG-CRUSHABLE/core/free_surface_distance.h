@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <vector>
 
 namespace crushable {
@@ -39,6 +40,15 @@ class FreeSurfaceDistance {
   // The free faces of one tetrahedron of the body: x its nodes (either orientation), bit k of
   // free_faces set when the face opposite node k is free; id tells the tetrahedra apart (>= 0).
   void offer(const Eigen::Vector3d x[4], unsigned free_faces, int id);
+  // True when a face no nearer to c than lower_bound can neither be the nearest one nor tie with it
+  // in the sign's pseudo-normal, for faces whose edges are at most max_edge long: a tetrahedron
+  // whose points all lie that far from c need not be offered (it changes nothing).
+  bool beyond(double lower_bound, double max_edge) const
+  {
+    if (best < 0 || !(lower_bound > 0.0)) return false;
+    const double tie = std::sqrt(faces[best].distance2) + 2e-9 * max_edge;    // decide_sign's, doubled
+    return lower_bound > tie * (1.0 + 1e-12);
+  }
   bool found() const { return best >= 0; }
   // signed distance (m), negative inside the body; its unit gradient in c (the direction in which
   // a contact pushes c); the tetrahedron holding the nearest point and the weights of that point
