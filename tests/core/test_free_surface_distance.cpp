@@ -287,3 +287,21 @@ TEST(FreeSurfaceDistance, LeavingOutTetrahedraBeyondTheNearestFaceChangesNothing
   // and the cull does its job: most tetrahedra are left out
   EXPECT_GT(culled, 0.9 * offered_all);
 }
+
+// A point of a perforation run (2026-12-17) 0.84 mm outside an isolated tetrahedron (every face
+// free), nearest to one of its corners: round-off put it on an edge for the two faces through that
+// edge and on the corner for the third, and weighing one face by its angle and the others by 1
+// made the pseudo-normal point inwards (s = -0.84 mm, a contact energy jump of 80 J). The point
+// is outside: its barycentric coordinates on the tetrahedron are (0.257, 0.139, 1.052, -0.448).
+TEST(FreeSurfaceDistance, OutsideAnIsolatedTetrahedronNearItsCorner)
+{
+  const Vec3 c(0.0045100405904437042, -0.0024538156872609749, 0.006926931330860483);
+  const Vec3 x[4] = {Vec3(0.0013704234145686832, -0.00068150613696026021, 0.0082641415482033378),
+                     Vec3(0.0010760409180632158, -0.0052205855565877262, 0.0062309643946954754),
+                     Vec3(0.0041567677332858561, -0.0030451526617299124, 0.0074120199339406233),
+                     Vec3(0.00081297684500838225, -0.003684305490973793, 0.0086156009456902997)};
+  const auto r = one_tet(x, 0xF, c);
+  ASSERT_TRUE(r.found());
+  EXPECT_NEAR(r.s(), (c - x[2]).norm(), 1e-12);
+  EXPECT_GT(r.n().dot(c - x[2]), 0.0);
+}

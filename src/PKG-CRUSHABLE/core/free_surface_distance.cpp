@@ -62,16 +62,9 @@ void FreeSurfaceDistance::offer(const Vector3d x[4], unsigned free_faces, int id
     f.w[i0] = wf[0];
     f.w[i1] = wf[1];
     f.w[i2] = wf[2];
-    // the pseudo-normal weighs each face by its angle at a shared corner; at an edge or inside a
-    // face, equally
-    f.corner = false;
-    const Vector3d *corner[3] = {&a, &b, &e};
-    for (int m = 0; m < 3; ++m)
-      if (wf[m] == 1.0) {
-        f.corner = true;
-        f.eu = *corner[(m + 1) % 3] - *corner[m];
-        f.ev = *corner[(m + 2) % 3] - *corner[m];
-      }
+    f.v[0] = a;
+    f.v[1] = b;
+    f.v[2] = e;
     f.edge2 = std::max({(b - a).squaredNorm(), (e - b).squaredNorm(), (a - e).squaredNorm()});
     faces.push_back(f);
     if (best < 0 || f.distance2 < faces[best].distance2) best = static_cast<int>(faces.size()) - 1;
@@ -85,18 +78,36 @@ Vector3d FreeSurfaceDistance::unit_normal(const Face &f)
   return norm > 0.0 ? Vector3d(f.normal / norm) : f.normal;
 }
 
-// Outside when the angle-weighted pseudo-normal of the faces sharing the nearest point (to
-// round-off) points towards c: sum over them of angle * normal . (c - q) >= 0.
+// Outside when the angle-weighted pseudo-normal of the faces that share the nearest point q points
+// towards c: sum over them of angle * normal . (c - q) >= 0 (Baerentzen-Aanaes). Which faces share
+// q, and whether q is a corner, are decided once from q itself: a face shares it if its own nearest
+// point lies within round-off of q, and if q lies within round-off of a corner every such face is
+// weighed by its angle there (else by 1). Each face's own closest-point region is not enough: at a
+// corner, round-off put q on an edge for some faces and on the corner for others, and mixing their
+// weights flipped the sign of a point a contact radius outside (test
+// OutsideAnIsolatedTetrahedronNearItsCorner). On debris the free surface need not be closed: when
+// the faces sharing q are all nearly tangent to c - q (c beyond an edge whose other face is
+// missing), they cannot tell; then every face as near as q (to round-off) votes, wherever its
+// nearest point lies (the rule before, which there found an equally near face facing c).
 void FreeSurfaceDistance::decide_sign() const
 {
   const Face &b = faces[best];
-  const double tie = std::sqrt(b.distance2) + 1e-9 * std::sqrt(b.edge2);
-  double side = 0.0;
-  for (const Face &f : faces)
-    if (f.distance2 <= tie * tie) {
-      const double angle = f.corner ? std::atan2(f.eu.cross(f.ev).norm(), f.eu.dot(f.ev)) : 1.0;
-      side += angle * unit_normal(f).dot(c - f.q);
-    }
+  const double tol = 1e-9 * std::sqrt(b.edge2), near2 = 4.0 * tol * tol;
+  const double distance = std::sqrt(b.distance2), tie = distance + tol;
+  double sharing = 0.0, as_near = 0.0;
+  for (const Face &f : faces) {
+    if (f.distance2 > tie * tie) continue;
+    double angle = 1.0;
+    for (int m = 0; m < 3; ++m)
+      if ((f.v[m] - b.q).squaredNorm() <= near2) {
+        const Vector3d eu = f.v[(m + 1) % 3] - f.v[m], ev = f.v[(m + 2) % 3] - f.v[m];
+        angle = std::atan2(eu.cross(ev).norm(), eu.dot(ev));
+      }
+    const double vote = angle * unit_normal(f).dot(c - f.q);
+    as_near += vote;
+    if ((f.q - b.q).squaredNorm() <= near2) sharing += vote;
+  }
+  const double side = std::fabs(sharing) > 1e-3 * distance ? sharing : as_near;
   sign = side >= 0.0 ? 1 : -1;
 }
 

@@ -64,8 +64,7 @@ class FreeSurfaceDistance {
     double distance2;             // squared distance to q
     Eigen::Vector3d q, normal;    // nearest point, outward normal (not of unit length)
     double w[4];                  // q's weights on the tetrahedron's nodes
-    bool corner;                  // q is a corner of the face: the face's edges from it, for the
-    Eigen::Vector3d eu, ev;       // angle that weighs its normal in the pseudo-normal (else 1)
+    Eigen::Vector3d v[3];         // the face's corners, for the angle at a shared corner
     double edge2;                 // longest edge squared, for the round-off of ties
   };
   Eigen::Vector3d c;
