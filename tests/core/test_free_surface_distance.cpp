@@ -1,7 +1,8 @@
 // The signed distance of a particle's centre to a body's free surface (core/free_surface_distance.h):
 // the nearest point of a triangle against brute-force sampling, the distance above a face, off an
 // edge and a corner, inside an element and inside the body beside it, the gradients that make
-// the contact force conservative, against finite differences, and the cull of far tetrahedra.
+// the contact force conservative, against finite differences, the cull of far tetrahedra, and a
+// point beside a corner that round-off once put inside.
 #include "core/free_surface_distance.h"
 #include "core/tet_adjacency.h"
 
@@ -202,7 +203,7 @@ TEST(FreeSurfaceDistance, GradientsMatchFiniteDifferences)
 // The cull of pair crushable/contact: offering the tetrahedra nearest-first and leaving out those
 // `beyond` the nearest face found so far gives the same distance, sign, direction and nearest
 // point as offering every one, over a jittered block of 5 x 5 x 5 cubes of 6 tetrahedra each with
-// its boundary faces free, at points inside, outside, near edges and corners and on the nodes.
+// its boundary faces free, at points inside, outside, off an edge and a corner and beside the nodes.
 TEST(FreeSurfaceDistance, LeavingOutTetrahedraBeyondTheNearestFaceChangesNothing)
 {
   const int n = 5;
