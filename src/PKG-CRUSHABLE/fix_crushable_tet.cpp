@@ -75,8 +75,8 @@ FixCrushableTet::FixCrushableTet(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), nstate(1), state(nullptr), peratom(nullptr), theta0(294.0), safety(0.0),
     visc_quadratic(1.5), visc_linear(0.06), nodes_index(-1), body_index(-1), volume_index(-1),
     dt_stable(0.0), comm_pass(CommPass::Mass), nodal_dilatation(false), conduction(false),
-    faces_index(-1), dt_conduction(std::numeric_limits<double>::infinity()), erosion_strain(0.5),
-    erosion_altitude(0.1), orphans_pending(false), nparticles(0),
+    faces_index(-1), dt_conduction(std::numeric_limits<double>::infinity()),
+    orphans_pending(false), nparticles(0),
     dt_contact(std::numeric_limits<double>::infinity()),
     dt_particles(std::numeric_limits<double>::infinity()), contact_overlap(0.0), contact_energy(0.0), nodes_bit(0), elements_bit(0),
     particles_bit(0), surface_bit(0)
@@ -131,19 +131,20 @@ FixCrushableTet::FixCrushableTet(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (key == "erosion") {
       if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix crushable/tet erosion", error);
-      if (strcmp(arg[iarg + 1], "none") == 0) {
-        erosion_strain = 0.0;
-      } else {
-        erosion_strain = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-        if (!(erosion_strain > 0.0))
-          error->all(FLERR, iarg + 1, "fix crushable/tet erosion strain must be > 0 or 'none', got {}", erosion_strain);
+      double strain = 0.0;
+      if (strcmp(arg[iarg + 1], "none") != 0) {
+        strain = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+        if (!(strain > 0.0))
+          error->all(FLERR, iarg + 1, "fix crushable/tet erosion strain must be > 0 or 'none', got {}", strain);
       }
+      erosion_criterion = crushable::ErosionCriterion(strain, erosion_criterion.altitude);
       iarg += 2;
     } else if (key == "erosion/altitude") {
       if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix crushable/tet erosion/altitude", error);
-      erosion_altitude = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(erosion_altitude >= 0.0 && erosion_altitude < 1.0))
-        error->all(FLERR, iarg + 1, "fix crushable/tet erosion/altitude must be in [0, 1), got {}", erosion_altitude);
+      const double altitude = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(altitude >= 0.0 && altitude < 1.0))
+        error->all(FLERR, iarg + 1, "fix crushable/tet erosion/altitude must be in [0, 1), got {}", altitude);
+      erosion_criterion.altitude = altitude;
       iarg += 2;
     } else if (key == "viscosity") {
       if (iarg + 2 >= narg) utils::missing_cmd_args(FLERR, "fix crushable/tet viscosity", error);
@@ -642,7 +643,7 @@ void FixCrushableTet::element_loop(bool advance)
   const crushable::BulkViscosity bv{visc_quadratic, visc_linear};
   dt_stable = std::numeric_limits<double>::infinity();
   eroded.clear();
-  const bool erosion = advance && erosion_strain > 0.0;
+  const bool erosion = advance && erosion_criterion.strain > 0.0;
   refresh_node_index();
   for (int i = 0; i < atom->nlocal; ++i) {
     if (i + kPrefetchAhead < atom->nlocal) prefetch_nodes(node_index[i + kPrefetchAhead]);

@@ -26,6 +26,8 @@ FixStyle(crushable/tet,FixCrushableTet);
 
 #include <Eigen/Core>
 
+#include "core/erosion.h"
+
 namespace crushable {
 class ElementMaterial;
 struct TetGeometry;
@@ -199,8 +201,9 @@ class FixCrushableTet : public Fix {
   void conduct();
 
   // erosion (fix_crushable_tet_erosion.cpp)
-  double erosion_strain;      // equivalent strain at which an element erodes; <= 0: never
-  double erosion_altitude;    // erode when the smallest altitude falls below this x its initial one
+  // the equivalent strain at which an element erodes (<= 0: never), and the fraction of its
+  // initial smallest altitude below which it erodes
+  crushable::ErosionCriterion erosion_criterion;
   std::vector<int> eroded;    // local elements to convert at the end of this step's element loop
   std::vector<double> exposed;    // per local+ghost carrier: 1 if a face neighbour eroded this step
   bool orphans_pending;           // local nodes left without element, deleted at the next reneighbouring

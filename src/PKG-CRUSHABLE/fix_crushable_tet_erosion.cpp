@@ -42,8 +42,7 @@ using crushable::Vec3d;
 
 bool FixCrushableTet::erodes(int i, const crushable::TetGeometry &g, double vol0) const
 {
-  const crushable::ErosionCriterion criterion{erosion_strain, erosion_altitude};
-  return crushable::element_erodes(criterion, state[i][kErosionStrain], g.volume, vol0, g.min_altitude,
+  return crushable::element_erodes(erosion_criterion, state[i][kErosionStrain], g.volume, vol0, g.min_altitude,
                                    state[i][kAltitude0]);
 }
 

@@ -32,6 +32,13 @@ TEST(Erosion, CriterionStrainVolumeAndInversion)
   EXPECT_TRUE(crushable::element_erodes(c, 0.0, std::nan(""), 1.0, 1.0, 1.0));
   EXPECT_TRUE(crushable::element_erodes(c, 0.0, 1.0, 1.0, 0.09, 1.0));
   EXPECT_FALSE(crushable::element_erodes(c, 0.0, 1.0, 1.0, 0.11, 1.0));
+  // another strain: its bounds exp(-0.2) = 0.8187 and exp(0.2) = 1.2214, relative to V0
+  const crushable::ErosionCriterion c2{0.2, 0.1};
+  EXPECT_TRUE(crushable::element_erodes(c2, 0.0, 0.81 * 3e-9, 3e-9, 1.0, 1.0));
+  EXPECT_FALSE(crushable::element_erodes(c2, 0.0, 0.82 * 3e-9, 3e-9, 1.0, 1.0));
+  EXPECT_FALSE(crushable::element_erodes(c2, 0.0, 1.22 * 3e-9, 3e-9, 1.0, 1.0));
+  EXPECT_TRUE(crushable::element_erodes(c2, 0.0, 1.23 * 3e-9, 3e-9, 1.0, 1.0));
+  EXPECT_TRUE(crushable::element_erodes(c2, 0.2, 3e-9, 3e-9, 1.0, 1.0));
   // erosion off: nothing erodes
   const crushable::ErosionCriterion off{0.0, 0.1};
   EXPECT_FALSE(crushable::element_erodes(off, 10.0, -1.0, 1.0, 0.0, 1.0));

@@ -247,8 +247,11 @@ ConcreteUpdate concrete_update(const ConcreteParameters &m, const Mat3 &L, doubl
   const double D_old = st.D, phi_old = st.phi, p_old = st.p;
 
   // ---- volumetric: trial F^E carries the whole step; compaction on the crush curve (21), N2 ----
+  // J^E from det(A B) = det A det B: the trial F^E itself is never needed, only its volume ratio,
+  // and the two determinants do not wait on each other (the product was on the update's critical path)
   const Mat3 expL = exponential_update(L, dt);
-  const double JE_trial = (expL * st.FE).determinant();
+  const double JE_old = st.FE.determinant();
+  const double JE_trial = expL.determinant() * JE_old;
   double phi = phi_old;
   const double c_trial = cube_root_near_one(JE_trial);
   double p_trial, vol_factor = 1.0;    // vol_factor: compaction's scaling of F^E
@@ -309,13 +312,17 @@ ConcreteUpdate concrete_update(const ConcreteParameters &m, const Mat3 &L, doubl
   // an elastic step (no flow) has L^E = L: its exponential is the trial's, and without compaction
   // its J^E the trial's, bit for bit (cube roots and exponentials were a fifth of an update)
   const double lambda_rate = dlambda / dt;
-  const Mat3 expLE = dlambda > 0.0 ? exponential_update(L - lambda_rate * flow, dt) : expL;
+  // J^E as the product of determinants again, so that a step without flow has J^E = JE_trial u^3
+  // and the cube root c_trial u exactly, with no root to take
+  const bool flows = dlambda > 0.0;
+  const Mat3 expLE = flows ? exponential_update(L - lambda_rate * flow, dt) : expL;
   st.FE = expLE * st.FE * vol_factor;
-  const double JE = st.FE.determinant();
-  // the trial's cube root scaled by compaction's factor is within about |L dt|^3 of J^E's (the
-  // flow is deviatoric, and (60) keeps det exp to that order)
+  const double u3 = vol_factor * vol_factor * vol_factor;
+  const double JE = (flows ? expLE.determinant() * JE_old : JE_trial) * u3;
+  // with flow, the trial's cube root scaled by compaction's factor is within about |L dt|^3 of
+  // J^E's (the flow is deviatoric, and (60) keeps det exp to that order)
   const Volumetric vol =
-      volumetric_response(m, JE, JE == JE_trial ? c_trial : cube_root_from(JE, c_trial * vol_factor), phi);
+      volumetric_response(m, JE, flows ? cube_root_from(JE, c_trial * vol_factor) : c_trial * vol_factor, phi);
   st.phi = phi;
   st.D = D_new;
   st.lambda += dlambda;

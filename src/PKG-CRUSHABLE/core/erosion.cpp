@@ -16,8 +16,9 @@ bool element_erodes(const ErosionCriterion &criterion, double eps_eq, double vol
   if (!(criterion.strain > 0.0)) return false;
   if (!(volume > 0.0)) return true;    // inverted (or NaN): it can only go on as a particle
   if (min_altitude < criterion.altitude * min_altitude0) return true;
-  const double eps_v = std::fabs(std::log(volume / volume0));
-  return std::max(eps_eq, eps_v) >= criterion.strain;
+  // max(eps_eq, |ln(V/V0)|) >= strain, the volumetric part without a logarithm
+  return eps_eq >= criterion.strain || volume <= criterion.volume_ratio_low * volume0 ||
+         volume >= criterion.volume_ratio_high * volume0;
 }
 
 ParticleFromElement particle_from_element(double m, const std::array<Vec3d, 4> &node_velocity)

@@ -5,6 +5,7 @@
 #include "tensor.h"
 
 #include <array>
+#include <cmath>
 
 namespace crushable {
 
@@ -13,9 +14,17 @@ using Vec3d = Eigen::Vector3d;
 // Erosion strain, following EPIC [47,62]: the larger of the accumulated equivalent total strain
 // eps_eq = integral of sqrt(2/3 D':D') dt (D' the deviator of the rate of deformation) and the
 // magnitude of the volumetric (logarithmic) strain |ln(V/V0)|.
+// |ln(V/V0)| >= strain is tested as V/V0 outside [exp(-strain), exp(strain)], bounds taken once,
+// instead of a logarithm in each of the two tests of every element-step (doc/performance.md (h)).
 struct ErosionCriterion {
-  double strain = 0.5;       // erosion strain (paper Sec. 4.2: 0.5, after [62]); <= 0: never
-  double altitude = 0.1;     // erode once the smallest altitude is below this x its initial value
+  ErosionCriterion(double strain_ = 0.5, double altitude_ = 0.1)
+      : strain(strain_), altitude(altitude_), volume_ratio_low(std::exp(-strain_)),
+        volume_ratio_high(std::exp(strain_))
+  {
+  }
+  double strain;       // erosion strain (paper Sec. 4.2: 0.5, after [62]); <= 0: never
+  double altitude;     // erode once the smallest altitude is below this x its initial value
+  double volume_ratio_low, volume_ratio_high;    // exp(-strain), exp(strain)
 };
 
 // Increment of eps_eq over a step with velocity gradient L.

@@ -19,21 +19,28 @@ TetGeometry tet_geometry(const std::array<Vec3d, 4> &x)
     return g;
   }
   const double inv = 1.0 / detJ;
+  const Vec3d c0 = -(c23 + c31 + c12);
+  g.grad[0] = inv * c0;
   g.grad[1] = inv * c23;
   g.grad[2] = inv * c31;
   g.grad[3] = inv * c12;
-  g.grad[0] = -(g.grad[1] + g.grad[2] + g.grad[3]);
-  // altitude over face opposite node a is 1/|grad N_a|
-  double max_grad2 = 0.0;    // one square root, not four (the same value: sqrt is monotone)
-  for (const auto &gr : g.grad) max_grad2 = std::max(max_grad2, gr.squaredNorm());
-  g.min_altitude = 1.0 / std::sqrt(max_grad2);
+  // altitude over face opposite node a is 1/|grad N_a| = detJ/|c_a| (c_a: the unscaled gradient,
+  // twice the face's area vector), taken from the c_a so that it need not wait for the division
+  // above; one square root, not four (the same value: sqrt is monotone)
+  const double max_c2 = std::max(std::max(c0.squaredNorm(), c23.squaredNorm()),
+                                 std::max(c31.squaredNorm(), c12.squaredNorm()));
+  g.min_altitude = detJ / std::sqrt(max_c2);
   return g;
 }
 
 Mat3 tet_velocity_gradient(const TetGeometry &g, const std::array<Vec3d, 4> &v)
 {
-  Mat3 L = Mat3::Zero();
-  for (int a = 0; a < 4; ++a) L += v[a] * g.grad[a].transpose();
+  // written out entry by entry: as a sum of four Eigen outer products it was about 5% of a plastic
+  // element-step by the profile, and the step is about 5% faster so (doc/performance.md (h))
+  Mat3 L;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r)
+      L(r, c) = v[0][r] * g.grad[0][c] + v[1][r] * g.grad[1][c] + v[2][r] * g.grad[2][c] + v[3][r] * g.grad[3][c];
   return L;
 }
 
