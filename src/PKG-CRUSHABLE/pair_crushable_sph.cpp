@@ -167,25 +167,6 @@ double PairCrushableSph::radii2cut(double ri, double rj)
   return eta * kVolumeOfRadius * (ri + rj);
 }
 
-// particles of the same body (their body index, set each step by compute)
-bool PairCrushableSph::interact(int i, int j) const
-{
-  return particle_body[i] >= 0 && particle_body[i] == particle_body[j];
-}
-
-// For particles i, j that interact and lie within their support 2 h_ij: x_i - x_j and grad_i W_ij.
-bool PairCrushableSph::kernel_gradient(int i, int j, Vec3 &xij, double &r, Vec3 &grad) const
-{
-  if (!interact(i, j)) return false;
-  double **x = atom->x;
-  xij = Vec3(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
-  const double h = 0.5 * (data[kData * i + 9] + data[kData * j + 9]), r2 = xij.squaredNorm();
-  if (!(r2 > 0.0) || r2 >= 4.0 * h * h) return false;    // the lists reach 2 h_ij + skin
-  r = std::sqrt(r2);
-  grad = crushable::cubic_spline_derivative(r, h) / r * xij;
-  return true;
-}
-
 // this step's values of local particle i
 void PairCrushableSph::fill(int i)
 {
@@ -199,18 +180,33 @@ void PairCrushableSph::fill(int i)
 
 // This step's interacting pairs, each once over all ranks (half lists), with x_i - x_j and
 // grad_i W_ij: positions and smoothing lengths do not change within the step, so both passes of
-// compute() use them.
+// compute() use them. Pairs interact when both are particles of one body and lie within their
+// support 2 h_ij, h_ij = (h_i + h_j)/2: about a third of the listed pairs (the lists reach
+// 2 h_ij + skin), so this test is one loop with i's values at hand (as a call per listed pair it
+// was 10% of the coarse perforation's samples; doc/performance.md (i)).
 void PairCrushableSph::find_near()
 {
   near.clear();
   near_start.assign(lists.inum() + 1, 0);
+  double **x = atom->x;
   for (int ii = 0; ii < lists.inum(); ++ii) {
     const int i = lists.atom(ii);
+    const int body = particle_body[i];
+    const double hi = data[kData * i + 9];
     const int *jlist = lists.neighbours(ii);
-    for (int jj = 0; jj < lists.count(ii); ++jj) {
+    const int count = body >= 0 ? lists.count(ii) : 0;
+    for (int jj = 0; jj < count; ++jj) {
+      const int j = jlist[jj];
+      if (particle_body[j] != body) continue;
+      const Vec3 xij(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
+      const double h = 0.5 * (hi + data[kData * j + 9]), r2 = xij.squaredNorm();
+      if (!(r2 > 0.0) || r2 >= 4.0 * h * h) continue;
       Near n;
-      n.j = jlist[jj];
-      if (kernel_gradient(i, n.j, n.xij, n.r, n.grad)) near.push_back(n);
+      n.j = j;
+      n.xij = xij;
+      n.r = std::sqrt(r2);
+      n.grad = crushable::cubic_spline_derivative(n.r, h) / n.r * xij;
+      near.push_back(n);
     }
     near_start[ii + 1] = static_cast<int>(near.size());
   }

@@ -72,8 +72,6 @@ class PairCrushableSph : public Pair {
   std::vector<int> near_start;
 
   void allocate();
-  bool interact(int i, int j) const;
-  bool kernel_gradient(int i, int j, Eigen::Vector3d &xij, double &r, Eigen::Vector3d &grad) const;
   void fill(int i);
   void find_near();
   void sum_velocity_gradients();
