@@ -178,9 +178,9 @@ void PairCrushableSph::fill(int i)
   d[9] = eta * std::cbrt(elements->reference_volume(i));
 }
 
-// This step's interacting pairs, each once over all ranks (half lists), with x_i - x_j and
-// grad_i W_ij: positions and smoothing lengths do not change within the step, so both passes of
-// compute() use them. Pairs interact when both are particles of one body and lie within their
+// This step's interacting pairs, each once over all ranks (half lists), with |x_i - x_j| and
+// W'/r of grad_i W_ij: positions and smoothing lengths do not change within the step, so both
+// passes of compute() use them. Pairs interact when both are particles of one body and lie within their
 // support 2 h_ij, h_ij = (h_i + h_j)/2: about a third of the listed pairs (the lists reach
 // 2 h_ij + skin), so this test is one loop with i's values at hand (as a call per listed pair it
 // was 10% of the coarse perforation's samples; doc/performance.md (i)).
@@ -201,12 +201,8 @@ void PairCrushableSph::find_near()
       const Vec3 xij(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
       const double h = 0.5 * (hi + data[kData * j + 9]), r2 = xij.squaredNorm();
       if (!(r2 > 0.0) || r2 >= 4.0 * h * h) continue;
-      Near n;
-      n.j = j;
-      n.xij = xij;
-      n.r = std::sqrt(r2);
-      n.grad = crushable::cubic_spline_derivative(n.r, h) / n.r * xij;
-      near.push_back(n);
+      const double r = std::sqrt(r2);
+      near.push_back({j, r, crushable::cubic_spline_derivative(r, h) / r});
     }
     near_start[ii + 1] = static_cast<int>(near.size());
   }
@@ -218,7 +214,7 @@ void PairCrushableSph::find_near()
 // V_i. A ghost's share goes to its owner by the reverse communication.
 void PairCrushableSph::sum_velocity_gradients()
 {
-  double **v = atom->v;
+  double **x = atom->x, **v = atom->v;
   for (int ii = 0; ii < lists.inum(); ++ii) {
     const int i = lists.atom(ii);
     double *si = &sums[kSums * i];
@@ -228,7 +224,8 @@ void PairCrushableSph::sum_velocity_gradients()
       const int j = near[k].j;
       double *sj = &sums[kSums * j];
       const double Vj = data[kData * j + 6];
-      const Vec3 &grad = near[k].grad;
+      const Vec3 xij(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
+      const Vec3 grad = near[k].dw * xij;
       const Vec3 vji = Vec3(v[j][0], v[j][1], v[j][2]) - vi;
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b) {
@@ -237,7 +234,6 @@ void PairCrushableSph::sum_velocity_gradients()
           sj[3 * a + b] += Vi * p;
         }
       if (correction) {    // only the corrected gradient needs K
-        const Vec3 &xij = near[k].xij;
         for (int a = 0; a < 3; ++a)
           for (int b = 0; b < 3; ++b) {
             const double p = xij[a] * grad[b];
@@ -313,7 +309,7 @@ void PairCrushableSph::compute(int eflag, int vflag)
   // on their owners, newton on); the largest relative speed of each particle for its stable step
   double dissipated = 0.0;
   const double dt = update->dt;
-  double **v = atom->v, **f = atom->f;
+  double **x = atom->x, **v = atom->v, **f = atom->f;
   for (int ii = 0; ii < lists.inum(); ++ii) {
     const int i = lists.atom(ii);
     const double *di = &data[kData * i];
@@ -321,7 +317,8 @@ void PairCrushableSph::compute(int eflag, int vflag)
     Vec3 fi = Vec3::Zero();
     for (int k = near_start[ii]; k < near_start[ii + 1]; ++k) {
       const int j = near[k].j;
-      const Vec3 &xij = near[k].xij, &grad = near[k].grad;
+      const Vec3 xij(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
+      const Vec3 grad = near[k].dw * xij;
       const double *dj = &data[kData * j];
       const double r = near[k].r, h = 0.5 * (di[9] + dj[9]);
       const Mat3 sj = crushable::from_voigt(dj);

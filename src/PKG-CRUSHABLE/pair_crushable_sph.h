@@ -62,10 +62,12 @@ class PairCrushableSph : public Pair {
   // within their support
   enum Counter { kSeconds, kPairs, kCounters };
   std::vector<double> reach;   // their smoothing lengths h (-1: not a particle), for the lists
+  // a pair within its support: grad_i W_ij = dw (x_i - x_j), the separation taken again from the
+  // positions where needed (24 bytes a pair, not 64 with both vectors; the same speed, less memory)
   struct Near {
     int j;
-    double r;                     // |x_i - x_j|
-    Eigen::Vector3d xij, grad;    // x_i - x_j, grad_i W_ij
+    double r;     // |x_i - x_j|
+    double dw;    // W'(r) / r
   };
   std::vector<int> particle_body;    // per local + ghost atom: its body if a particle, else -1
   std::vector<Near> near;        // this step's interacting pairs, CSR over the lists' local particles
