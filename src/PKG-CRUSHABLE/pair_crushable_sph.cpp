@@ -180,10 +180,10 @@ void PairCrushableSph::fill(int i)
 
 // This step's interacting pairs, each once over all ranks (half lists), with |x_i - x_j| and
 // W'/r of grad_i W_ij: positions and smoothing lengths do not change within the step, so both
-// passes of compute() use them. Pairs interact when both are particles of one body and lie within their
-// support 2 h_ij, h_ij = (h_i + h_j)/2: about a third of the listed pairs (the lists reach
-// 2 h_ij + skin), so this test is one loop with i's values at hand (as a call per listed pair it
-// was 10% of the coarse perforation's samples; doc/performance.md (i)).
+// passes of compute() use them. Pairs interact when both are particles of one body and lie
+// within their support 2 h_ij, h_ij = (h_i + h_j)/2: about a third of the listed pairs (the lists
+// reach 2 h_ij + skin), so this test is one loop with i's values at hand (as a call per listed
+// pair it was 10% of the coarse perforation's samples; doc/performance.md (i)).
 void PairCrushableSph::find_near()
 {
   near.clear();
