@@ -54,6 +54,12 @@ using Vec3 = Eigen::Vector3d;
 namespace {
 // V_0^(1/3) of the pinball radius r = (3 V_0 / 4 pi)^(1/3) of read_mesh: (4 pi / 3)^(1/3) r
 constexpr double kVolumeOfRadius = 1.6119919540164696;
+
+// x_i - x_j, taken anew in each pass over the pairs (cheaper than storing it, doc/performance.md (i))
+inline Vec3 separation(double **x, int i, int j)
+{
+  return Vec3(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
+}
 }
 
 PairCrushableSph::PairCrushableSph(LAMMPS *lmp) :
@@ -198,7 +204,7 @@ void PairCrushableSph::find_near()
     for (int jj = 0; jj < count; ++jj) {
       const int j = jlist[jj];
       if (particle_body[j] != body) continue;
-      const Vec3 xij(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
+      const Vec3 xij = separation(x, i, j);
       const double h = 0.5 * (hi + data[kData * j + 9]), r2 = xij.squaredNorm();
       if (!(r2 > 0.0) || r2 >= 4.0 * h * h) continue;
       const double r = std::sqrt(r2);
@@ -224,7 +230,7 @@ void PairCrushableSph::sum_velocity_gradients()
       const int j = near[k].j;
       double *sj = &sums[kSums * j];
       const double Vj = data[kData * j + 6];
-      const Vec3 xij(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
+      const Vec3 xij = separation(x, i, j);
       const Vec3 grad = near[k].dw * xij;
       const Vec3 vji = Vec3(v[j][0], v[j][1], v[j][2]) - vi;
       for (int a = 0; a < 3; ++a)
@@ -317,7 +323,7 @@ void PairCrushableSph::compute(int eflag, int vflag)
     Vec3 fi = Vec3::Zero();
     for (int k = near_start[ii]; k < near_start[ii + 1]; ++k) {
       const int j = near[k].j;
-      const Vec3 xij(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
+      const Vec3 xij = separation(x, i, j);
       const Vec3 grad = near[k].dw * xij;
       const double *dj = &data[kData * j];
       const double r = near[k].r, h = 0.5 * (di[9] + dj[9]);
