@@ -53,12 +53,15 @@ constexpr double kCollapseFactor = 1.0e-3;
 // how many elements ahead the element loop prefetches the nodes' data (prefetch_nodes)
 constexpr int kPrefetchAhead = 8;
 
-// Positions and velocities of the nodes j of an element.
+// Positions and velocities of the nodes j of an element. LAMMPS allocates x and v as one contiguous
+// block each (Memory::create), so node j's row starts at x[0] + 3 j: read so, the load of the row
+// pointer x[j] does not stand between the node index and its data (see prefetch_nodes).
 void gather(double **x, double **v, const int *j, std::array<Vec3d, 4> &X, std::array<Vec3d, 4> &V)
 {
+  const double *x0 = x[0], *v0 = v[0];
   for (int k = 0; k < 4; ++k) {
-    X[k] = Vec3d(x[j[k]][0], x[j[k]][1], x[j[k]][2]);
-    V[k] = Vec3d(v[j[k]][0], v[j[k]][1], v[j[k]][2]);
+    X[k] = Eigen::Map<const Vec3d>(x0 + 3 * j[k]);
+    V[k] = Eigen::Map<const Vec3d>(v0 + 3 * j[k]);
   }
 }
 
@@ -723,8 +726,7 @@ void FixCrushableTet::element_loop(bool advance)
       c = mat.sound_speed(st);
     }
     const auto fe = crushable::tet_internal_forces(g, sigma - q * Mat3::Identity());
-    for (int k = 0; k < 4; ++k)
-      for (int d = 0; d < 3; ++d) f[j[k]][d] += fe[k][d];
+    for (int k = 0; k < 4; ++k) Eigen::Map<Vec3d>(f[0] + 3 * j[k]) += fe[k];    // rows as in gather
     const double dt_element = crushable::tet_stable_time_step(bv, g.min_altitude, c, L.trace());
     dt_stable = std::min(dt_stable, dt_element);
     // (an element that becomes a particle at the end of this step is exempt)
