@@ -5,11 +5,6 @@
 
 namespace crushable {
 
-double equivalent_strain_increment(const Mat3 &L, double dt)
-{
-  return effective_rate(dev(sym(L))) * dt;
-}
-
 bool element_erodes(const ErosionCriterion &criterion, double eps_eq, double volume, double volume0,
                     double min_altitude, double min_altitude0)
 {

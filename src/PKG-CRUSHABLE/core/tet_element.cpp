@@ -51,17 +51,4 @@ std::array<Vec3d, 4> tet_internal_forces(const TetGeometry &g, const Mat3 &sigma
   return f;
 }
 
-double bulk_viscosity_pressure(const BulkViscosity &bv, double rho, double length, double sound_speed,
-                               double trace_D)
-{
-  if (trace_D >= 0.0) return 0.0;
-  return rho * length * (bv.quadratic * length * trace_D * trace_D - bv.linear * sound_speed * trace_D);
-}
-
-double tet_stable_time_step(const BulkViscosity &bv, double length, double sound_speed, double trace_D)
-{
-  const double Q = trace_D < 0.0 ? bv.linear * sound_speed + bv.quadratic * length * std::fabs(trace_D) : 0.0;
-  return length / (Q + std::sqrt(Q * Q + sound_speed * sound_speed));
-}
-
 }    // namespace crushable

@@ -7,6 +7,7 @@
 #include "tensor.h"
 
 #include <array>
+#include <cmath>
 
 namespace crushable {
 
@@ -35,11 +36,21 @@ struct BulkViscosity {
   double quadratic = 1.5;    // C_quad (LS-DYNA's default Q1)
   double linear = 0.06;      // C_lin (LS-DYNA's default Q2)
 };
-double bulk_viscosity_pressure(const BulkViscosity &bv, double rho, double length, double sound_speed,
-                               double trace_D);
+// (this and the next inline: called for every element-step, and through the PLT of the shared
+// plugin otherwise)
+inline double bulk_viscosity_pressure(const BulkViscosity &bv, double rho, double length, double sound_speed,
+                                      double trace_D)
+{
+  if (trace_D >= 0.0) return 0.0;
+  return rho * length * (bv.quadratic * length * trace_D * trace_D - bv.linear * sound_speed * trace_D);
+}
 
 // Stable time step of the element: l / (Q + sqrt(Q^2 + c^2)), Q = C_lin c + C_quad l |tr D| in
 // compression (0 otherwise); without viscosity it is l / c.
-double tet_stable_time_step(const BulkViscosity &bv, double length, double sound_speed, double trace_D);
+inline double tet_stable_time_step(const BulkViscosity &bv, double length, double sound_speed, double trace_D)
+{
+  const double Q = trace_D < 0.0 ? bv.linear * sound_speed + bv.quadratic * length * std::fabs(trace_D) : 0.0;
+  return length / (Q + std::sqrt(Q * Q + sound_speed * sound_speed));
+}
 
 }    // namespace crushable
