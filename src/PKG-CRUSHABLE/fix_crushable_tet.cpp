@@ -718,7 +718,7 @@ void FixCrushableTet::element_loop(bool advance)
       // an element that reaches its erosion strain still acts this step; it becomes a particle at
       // the end of the step (end_of_step)
       if (erosion) {
-        accumulate_erosion_strain(i, L, dt);
+        accumulate_erosion_strain(i, r.equivalent_rate * dt);
         if (erodes(i, g, atom->dvector[volume_index][i])) eroded.push_back(i);
       }
     } else {

@@ -215,7 +215,7 @@ class FixCrushableTet : public Fix {
   void write_output(int i, const crushable::PointScalars &s, const Eigen::Matrix3d &sigma, double volume);
   int nodes_bit, elements_bit, particles_bit, surface_bit;
   bool erodes(int i, const crushable::TetGeometry &g, double vol0) const;
-  void accumulate_erosion_strain(int i, const Eigen::Matrix3d &L, double dt);
+  void accumulate_erosion_strain(int i, double increment);
   void convert_eroded();
   void expose_neighbours();
 

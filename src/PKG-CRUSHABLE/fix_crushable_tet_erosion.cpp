@@ -46,9 +46,10 @@ bool FixCrushableTet::erodes(int i, const crushable::TetGeometry &g, double vol0
                                    state[i][kAltitude0]);
 }
 
-void FixCrushableTet::accumulate_erosion_strain(int i, const Eigen::Matrix3d &L, double dt)
+// increment: the step's equivalent_strain_increment, from the material update's rate of L
+void FixCrushableTet::accumulate_erosion_strain(int i, double increment)
 {
-  state[i][kErosionStrain] += crushable::equivalent_strain_increment(L, dt);
+  state[i][kErosionStrain] += increment;
 }
 
 // Turns the elements of `eroded` into particles, at the end of the step (v = v(n+1), forces f(n+1)

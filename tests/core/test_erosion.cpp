@@ -1,9 +1,12 @@
 // Erosion criterion and the element-to-particle hand-over (core/erosion.h).
 #include "core/erosion.h"
 
+#include "core/element_material.h"
+
 #include "gtest/gtest.h"
 
 #include <cmath>
+#include <vector>
 
 using crushable::Mat3;
 using crushable::Vec3d;
@@ -16,6 +19,24 @@ TEST(Erosion, EquivalentStrainOfSimpleShear)
   EXPECT_NEAR(crushable::equivalent_strain_increment(L, 1e-3), 0.3 / std::sqrt(3.0), 1e-14);
   // a pure dilatation has no equivalent (deviatoric) strain
   EXPECT_NEAR(crushable::equivalent_strain_increment(5.0 * Mat3::Identity(), 1.0), 0.0, 1e-14);
+}
+
+// fix crushable/tet accumulates the erosion strain from the rate the material update returns (it
+// takes sqrt(2/3 D':D') of L anyway): the same increment as equivalent_strain_increment, to the bit
+TEST(Erosion, MaterialUpdatesReturnTheEquivalentRateOfTheirStep)
+{
+  Mat3 L;
+  L << -40.0, 25.0, 3.0, -7.0, 10.0, 12.0, 5.0, -2.0, 8.0;    // shear, spin and dilatation
+  const double dt = 2e-8;
+  for (const char *file : {"SAC7.crushable", "tungsten_alloy.crushable"}) {
+    const auto material = crushable::load_element_material(std::string(CRUSHABLE_POTENTIALS "/") + file);
+    std::vector<double> state(material->state_size());
+    material->init_state(state.data(), 294.0);
+    const crushable::PointResult r = material->update(state.data(), L, dt, 0.0);
+    ASSERT_TRUE(r.reliable) << file;
+    EXPECT_EQ(r.equivalent_rate * dt, crushable::equivalent_strain_increment(L, dt)) << file;
+    EXPECT_GT(r.equivalent_rate, 0.0) << file;
+  }
 }
 
 TEST(Erosion, CriterionStrainVolumeAndInversion)

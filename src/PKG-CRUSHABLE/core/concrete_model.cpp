@@ -244,6 +244,7 @@ ConcreteUpdate concrete_update(const ConcreteParameters &m, const Mat3 &L, doubl
   const Mat3 Drate = sym(L), W = skew(L);
   const Mat3 Ddev = dev(Drate);
   const double eps_dot = effective_rate(Ddev);    // rate of eq. (20)
+  out.equivalent_rate = eps_dot;
   const double D_old = st.D, phi_old = st.phi, p_old = st.p;
 
   // ---- volumetric: trial F^E carries the whole step; compaction on the crush curve (21), N2 ----

@@ -37,6 +37,7 @@ struct ConcreteUpdate {
   double fracture_energy = 0.0;    // (28): K_C^2 omega_C dD / (2 K_E) once D > D_T, to fragments
   double compaction_work = 0.0;    // (24) with (23): dissipation of pore collapse
   double stored_energy = 0.0;      // elastic free energy density at the end of the step (14)
+  double equivalent_rate = 0.0;    // sqrt(2/3 D':D') of L, the rate of eq. (20) (and of erosion)
   bool reliable = true;            // false if the step produced a non-physical state (J^E <= 0, NaN)
 };
 

@@ -82,6 +82,7 @@ class ConcreteMaterial : public ElementMaterial {
     r.fracture_energy = u.fracture_energy;
     r.compaction_work = u.compaction_work;
     r.stored_energy = u.stored_energy;
+    r.equivalent_rate = u.equivalent_rate;
     r.reliable = u.reliable;
     if (!u.reliable)
       r.failure = !L.allFinite() ? "the velocity gradient is not finite (a NaN velocity or position)"
@@ -180,6 +181,7 @@ class MetalMaterial : public ElementMaterial {
     r.sigma = u.sigma;
     r.sound_speed = u.sound_speed;
     r.plastic_work = u.plastic_work;
+    r.equivalent_rate = u.equivalent_rate;
     r.reliable = u.reliable;
     if (!u.reliable)
       r.failure = u.eos != EosStatus::ok ? describe(u.eos)

@@ -181,6 +181,7 @@ MetalUpdate johnson_cook_update(const MetalParameters &p, const Mat3 &L, double 
   out.sigma = s_new - p_new * I;
   out.sound_speed = wave_speed(p, end.sound_speed, rho_new, failed_new);
   out.plastic_work = plastic_work;
+  out.equivalent_rate = eps_dot;
   out.eos = EosStatus::ok;
   return out;
 }

@@ -33,6 +33,7 @@ struct MetalUpdate {
   double sound_speed = 0.0;     // elastic longitudinal wave speed sqrt(c_b^2 + 4G/(3 rho)), c_b the
                                 // Mie-Gruneisen bulk sound speed; c_b alone once failed. For h/c.
   double plastic_work = 0.0;    // sigma_y d eps_p of this step (J/m^3, per current volume)
+  double equivalent_rate = 0.0;    // sqrt(2/3 D':D') of L (the erosion strain's rate)
   bool reliable = false;        // false: the state was left unchanged; cut the step or stop
   double pressure = 0.0;        // p at the end of the step (positive in compression)
   EosStatus eos = EosStatus::ok;    // why the step is unreliable, when the EOS is the reason

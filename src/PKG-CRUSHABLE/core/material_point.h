@@ -19,6 +19,9 @@ struct PointResult {
   double fracture_energy = 0.0;
   double compaction_work = 0.0;
   double stored_energy = 0.0;      // J/m^3 at the end of the step
+  // sqrt(2/3 D':D') of the step's L, which the update takes anyway: the erosion strain's rate
+  // (equivalent_strain_increment took it again, 2-3% of an element-step; doc/performance.md (j))
+  double equivalent_rate = 0.0;
   bool reliable = true;
   const char *failure = "";        // when not reliable: why, in words a user can act on
 };
