@@ -28,7 +28,8 @@ struct ErosionCriterion {
   double volume_ratio_low, volume_ratio_high;    // exp(-strain), exp(strain)
 };
 
-// Increment of eps_eq over a step with velocity gradient L (inline: every element-step).
+// Increment of eps_eq over a step with velocity gradient L. fix crushable/tet takes it as
+// PointResult::equivalent_rate x dt, the rate the material update has taken anyway (the same value).
 inline double equivalent_strain_increment(const Mat3 &L, double dt) { return effective_rate(dev(sym(L))) * dt; }
 
 // Whether an element erodes: its erosion strain reached, or about to invert (volume <= 0, or its
