@@ -54,12 +54,6 @@ using Vec3 = Eigen::Vector3d;
 namespace {
 // V_0^(1/3) of the pinball radius r = (3 V_0 / 4 pi)^(1/3) of read_mesh: (4 pi / 3)^(1/3) r
 constexpr double kVolumeOfRadius = 1.6119919540164696;
-
-// x_i - x_j, taken anew in each pass over the pairs (cheaper than storing it, doc/performance.md (i))
-inline Vec3 separation(double **x, int i, int j)
-{
-  return Vec3(x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
-}
 }
 
 PairCrushableSph::PairCrushableSph(LAMMPS *lmp) :
@@ -194,18 +188,26 @@ void PairCrushableSph::find_near()
 {
   near.clear();
   near_start.assign(lists.inum() + 1, 0);
-  double **x = atom->x;
+  double **x = atom->x, **v = atom->v;
+  const int nall = atom->nlocal + atom->nghost;
+  rows.resize(nall);
+  for (int i = 0; i < nall; ++i)
+    if (particle_body[i] >= 0) {
+      const double *d = &data[kData * i];
+      rows[i] = {Vec3(x[i][0], x[i][1], x[i][2]), d[9], Vec3(v[i][0], v[i][1], v[i][2]), d[6]};
+    }
   for (int ii = 0; ii < lists.inum(); ++ii) {
     const int i = lists.atom(ii);
     const int body = particle_body[i];
-    const double hi = data[kData * i + 9];
+    const Neighbour &pi = rows[i];
     const int *jlist = lists.neighbours(ii);
     const int count = body >= 0 ? lists.count(ii) : 0;
     for (int jj = 0; jj < count; ++jj) {
       const int j = jlist[jj];
       if (particle_body[j] != body) continue;
-      const Vec3 xij = separation(x, i, j);
-      const double h = 0.5 * (hi + data[kData * j + 9]), r2 = xij.squaredNorm();
+      const Neighbour &pj = rows[j];
+      const Vec3 xij = pi.x - pj.x;
+      const double h = 0.5 * (pi.h + pj.h), r2 = xij.squaredNorm();
       if (!(r2 > 0.0) || r2 >= 4.0 * h * h) continue;
       const double r = std::sqrt(r2);
       near.push_back({j, r, crushable::cubic_spline_derivative(r, h) / r});
@@ -220,19 +222,19 @@ void PairCrushableSph::find_near()
 // V_i. A ghost's share goes to its owner by the reverse communication.
 void PairCrushableSph::sum_velocity_gradients()
 {
-  double **x = atom->x, **v = atom->v;
   for (int ii = 0; ii < lists.inum(); ++ii) {
     const int i = lists.atom(ii);
     double *si = &sums[kSums * i];
-    const double Vi = data[kData * i + 6];
-    const Vec3 vi(v[i][0], v[i][1], v[i][2]);
+    const Neighbour &pi = rows[i];
+    const double Vi = pi.volume;
     for (int k = near_start[ii]; k < near_start[ii + 1]; ++k) {
       const int j = near[k].j;
       double *sj = &sums[kSums * j];
-      const double Vj = data[kData * j + 6];
-      const Vec3 xij = separation(x, i, j);
+      const Neighbour &pj = rows[j];
+      const double Vj = pj.volume;
+      const Vec3 xij = pi.x - pj.x;
       const Vec3 grad = near[k].dw * xij;
-      const Vec3 vji = Vec3(v[j][0], v[j][1], v[j][2]) - vi;
+      const Vec3 vji = pj.v - pi.v;
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b) {
           const double p = vji[a] * grad[b];
@@ -315,20 +317,22 @@ void PairCrushableSph::compute(int eflag, int vflag)
   // on their owners, newton on); the largest relative speed of each particle for its stable step
   double dissipated = 0.0;
   const double dt = update->dt;
-  double **x = atom->x, **v = atom->v, **f = atom->f;
+  double **f = atom->f;
   for (int ii = 0; ii < lists.inum(); ++ii) {
     const int i = lists.atom(ii);
     const double *di = &data[kData * i];
+    const Neighbour &pi = rows[i];
     const Mat3 si = crushable::from_voigt(di);
     Vec3 fi = Vec3::Zero();
     for (int k = near_start[ii]; k < near_start[ii + 1]; ++k) {
       const int j = near[k].j;
-      const Vec3 xij = separation(x, i, j);
+      const Neighbour &pj = rows[j];
+      const Vec3 xij = pi.x - pj.x;
       const Vec3 grad = near[k].dw * xij;
       const double *dj = &data[kData * j];
       const double r = near[k].r, h = 0.5 * (di[9] + dj[9]);
       const Mat3 sj = crushable::from_voigt(dj);
-      const Vec3 vij(v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]);
+      const Vec3 vij = pi.v - pj.v;
       const double approach = vij.dot(xij);
       double q = 0.0;
       if (approach < 0.0) {
