@@ -72,7 +72,7 @@ block 0.0011 SAC7 1 20
 # the same on the coarse perforation mesh (issue 8 asks for its figures), with the scene's
 # Johnson-Cook material, elastic and in plastic flow (at 20 000 /s the mean plastic strain grows
 # from 1.7% to 3.4% over the timed steps); SAC7_failing is the concrete between steps 150 and 250
-# of compression at 2000 /s, where it goes from 1% to 88% failed: a mix of states element by element
+# of compression at 2000 /s, where it goes from 1% to 25% failed: a mix of states element by element
 for np in 1 2; do perforation SAC7 "$np" 100; done
 perforation SAC7 1 100 -2000.0 150 SAC7_failing
 perforation SAC7 1 100 1000.0 100 SAC7_failed

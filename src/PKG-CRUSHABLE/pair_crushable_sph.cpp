@@ -415,6 +415,6 @@ double PairCrushableSph::memory_usage()
 {
   return static_cast<double>(data.capacity() + sums.capacity() + vmax2.capacity() + reach.capacity()) *
              sizeof(double) + lists.memory_usage() +
-         static_cast<double>(particle_body.capacity() * sizeof(int)) +
+         static_cast<double>(particle_body.capacity() * sizeof(int) + rows.capacity() * sizeof(Neighbour)) +
          static_cast<double>(near.capacity() * sizeof(Near) + near_start.capacity() * sizeof(int));
 }

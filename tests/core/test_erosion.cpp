@@ -6,6 +6,7 @@
 #include "gtest/gtest.h"
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 using crushable::Mat3;
