@@ -71,6 +71,7 @@ add_executable(test_lammps
   lammps/test_contact_erosion.cpp
   lammps/test_fragments.cpp
   lammps/test_read_mesh.cpp
+  lammps/test_restart_materials.cpp
   ${PROJECT_SOURCE_DIR}/src/PKG-CRUSHABLE/crushable_mesh_arrays.cpp    # to inspect the mesh arrays
 )
 target_include_directories(test_lammps PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/lammps

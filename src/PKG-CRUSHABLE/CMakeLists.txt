@@ -11,6 +11,7 @@ add_library(crushable_core STATIC
   core/fragments.cpp
   core/gmsh_reader.cpp
   core/johnson_cook.cpp
+  core/material_constants.cpp
   core/material_point.cpp
   core/metal_parameters.cpp
   core/mie_gruneisen.cpp

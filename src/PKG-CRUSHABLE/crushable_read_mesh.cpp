@@ -148,6 +148,12 @@ void CrushableReadMesh::command(int narg, char **arg)
                                     " physical surfaces; crushable/read_mesh takes at most " +
                                     std::to_string(kMaxFaceGroups));
       table = table_from_mesh(mesh);
+      // gmsh's reader names the one body of a mesh without physical volumes body_1 (tag 0)
+      if (mesh.bodies.size() == 1 && mesh.bodies[0].tag == 0)
+        error->warning(FLERR, "crushable/read_mesh: {} has no physical volumes; all its tetrahedra form "
+                              "one body, group {}. Name the volumes in Gmsh (Physical Volume(\"target\") "
+                              "= {{...}};) to give each body its own group and material",
+                       file, mesh.bodies[0].name);
     } catch (const crushable::InputError &e) {
       failure = e.what();
     }

@@ -12,6 +12,7 @@
 #include "crushable_mesh_arrays.h"
 
 #include "core/element_material.h"
+#include "core/material_constants.h"
 #include "core/input_error.h"
 #include "core/tet_element.h"
 
@@ -156,10 +157,14 @@ FixCrushableTet::FixCrushableTet(LAMMPS *lmp, int narg, char **arg) :
       if (visc_quadratic < 0.0 || visc_linear < 0.0)
         error->all(FLERR, iarg + 1, "fix crushable/tet viscosity coefficients must be >= 0");
       iarg += 3;
+    } else if (key == "new_constants") {
+      if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix crushable/tet new_constants", error);
+      new_constants = utils::logical(FLERR, arg[iarg + 1], false, lmp) != 0;
+      iarg += 2;
     } else {
       error->all(FLERR, iarg, "Unknown fix crushable/tet keyword '{}'; expected material, "
-                              "temperature, dt/safety, viscosity, volumetric, conduction, erosion or "
-                              "erosion/altitude", key);
+                              "temperature, dt/safety, viscosity, volumetric, conduction, erosion, "
+                              "erosion/altitude or new_constants", key);
     }
   }
   if (bodies.empty()) error->all(FLERR, "fix crushable/tet needs at least one 'material <body> <file>'");
@@ -212,6 +217,10 @@ void FixCrushableTet::post_constructor()
   body_index = conn.body;
   volume_index = conn.volume;
   faces_index = conn.faces;
+  // a material for a group that is no body, or a body without a material, is said at this command
+  if (group->find(CrushableMesh::kNodesGroup) >= 0 && group->find(CrushableMesh::kElementsGroup) >= 0 &&
+      group->find(CrushableMesh::kParticlesGroup) >= 0)
+    assign_materials(true);
 }
 
 int FixCrushableTet::setmask()
@@ -243,18 +252,22 @@ void FixCrushableTet::init()
   particles_bit = group->bitmask[group->find(CrushableMesh::kParticlesGroup)];
   surface_bit = group->bitmask[group->find(CrushableMesh::kSurfaceGroup)];
 
-  assign_materials();
+  assign_materials(false);
 }
 
 // Body index of each material's node group: nodes of body b have atom type b + 1 (read_mesh).
-void FixCrushableTet::assign_materials()
+// At the fix's definition a group without nodes is left for init() to judge: after read_restart a
+// body whose elements all eroded has none, and restart() names its body from the restart file.
+void FixCrushableTet::assign_materials(bool at_definition)
 {
-  int nbody = 0;
+  const int nodes_bit = group->bitmask[group->find(CrushableMesh::kNodesGroup)];
+  int nbody = body_count();
   for (auto &b : bodies) {
     const int igroup = group->find(b.group);
-    if (igroup < 0) error->all(FLERR, "fix crushable/tet: material for unknown group {}", b.group);
+    if (igroup < 0)
+      error->all(FLERR, "fix crushable/tet: material for unknown group {}; the mesh's bodies are {}",
+                 b.group, mesh_body_list());
     const int bit = group->bitmask[igroup];
-    const int nodes_bit = group->bitmask[group->find(CrushableMesh::kNodesGroup)];
     int tmin = std::numeric_limits<int>::max(), tmax = 0;
     for (int i = 0; i < atom->nlocal; ++i)
       if ((atom->mask[i] & bit) && (atom->mask[i] & nodes_bit)) {
@@ -264,23 +277,82 @@ void FixCrushableTet::assign_materials()
     int gmin, gmax;
     MPI_Allreduce(&tmin, &gmin, 1, MPI_INT, MPI_MIN, world);
     MPI_Allreduce(&tmax, &gmax, 1, MPI_INT, MPI_MAX, world);
-    if (gmax == 0 && b.body >= 0) {    // every element of the body eroded in an earlier run
+    if (gmax == 0 && (b.body >= 0 || at_definition)) {    // every element of the body eroded earlier
       nbody = std::max(nbody, b.body + 1);
       continue;
     }
-    if (gmax == 0) error->all(FLERR, "fix crushable/tet: group {} holds no mesh nodes", b.group);
+    if (gmax == 0)
+      error->all(FLERR, "fix crushable/tet: group {} holds no mesh nodes; the mesh's bodies are {}",
+                 b.group, mesh_body_list());
     if (gmin != gmax)
       error->all(FLERR, "fix crushable/tet: group {} spans several bodies; give one material per "
-                        "body (physical volume) of the mesh", b.group);
+                        "body (physical volume) of the mesh: {}", b.group, mesh_body_list());
     b.body = gmin - 1;
     nbody = std::max(nbody, b.body + 1);
   }
   material_of_body.assign(nbody, -1);
   for (std::size_t k = 0; k < bodies.size(); ++k) {
+    if (bodies[k].body < 0) continue;
     if (material_of_body[bodies[k].body] >= 0)
       error->all(FLERR, "fix crushable/tet: body {} has two materials", bodies[k].group);
     material_of_body[bodies[k].body] = static_cast<int>(k);
   }
+  for (int b = 0; b < nbody; ++b)
+    if (material_of_body[b] < 0 && !(at_definition && nbody > 0 && unresolved_materials()))
+      error->all(FLERR, "fix crushable/tet: body {} of the mesh has no material; add 'material {} <file>' "
+                        "(the mesh's bodies are {})", body_name(b), body_name(b), mesh_body_list());
+}
+
+bool FixCrushableTet::unresolved_materials() const
+{
+  return std::any_of(bodies.begin(), bodies.end(), [](const BodyMaterial &b) { return b.body < 0; });
+}
+
+// The group crushable/read_mesh named after body b: it holds exactly the nodes of atom type b + 1.
+std::string FixCrushableTet::body_name(int b)
+{
+  if (body_names.empty()) find_body_names();
+  return b < static_cast<int>(body_names.size()) ? body_names[b] : fmt::format("body {}", b + 1);
+}
+
+std::string FixCrushableTet::mesh_body_list()
+{
+  const int n = body_count();
+  std::string list;
+  for (int b = 0; b < n; ++b) list += (b == 0 ? "" : ", ") + body_name(b);
+  return list.empty() ? "none (no elements left)" : list;
+}
+
+void FixCrushableTet::find_body_names()
+{
+  const int nbody = body_count();
+  body_names.assign(nbody, "");
+  const int nodes_bit = group->bitmask[group->find(CrushableMesh::kNodesGroup)];
+  constexpr int kGroups = 32;    // LAMMPS's group slots (group.cpp's MAX_GROUP); deleted ones are null
+  // per group: its local atoms, and its local nodes of each body; per body: its local nodes
+  std::vector<bigint> counts((kGroups + 1) * (nbody + 1), 0), all(counts.size(), 0);
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const bool node = atom->mask[i] & nodes_bit;
+    const int b = node && atom->type[i] <= nbody ? atom->type[i] - 1 : -1;
+    if (b >= 0) ++counts[kGroups * (nbody + 1) + b];
+    for (int g = 0; g < kGroups; ++g)
+      if (group->names[g] && (atom->mask[i] & group->bitmask[g])) {
+        ++counts[g * (nbody + 1) + nbody];
+        if (b >= 0) ++counts[g * (nbody + 1) + b];
+      }
+  }
+  MPI_Allreduce(counts.data(), all.data(), static_cast<int>(counts.size()), MPI_LMP_BIGINT, MPI_SUM, world);
+  for (int g = 1; g < kGroups; ++g) {    // group 0 is all; crushable_nodes holds a lone body's nodes
+    if (!group->names[g] || utils::strmatch(group->names[g], "^crushable_")) continue;
+    for (int b = 0; b < nbody; ++b) {
+      const bigint nodes = all[kGroups * (nbody + 1) + b];
+      if (nodes > 0 && all[g * (nbody + 1) + b] == nodes && all[g * (nbody + 1) + nbody] == nodes &&
+          body_names[b].empty())
+        body_names[b] = group->names[g];
+    }
+  }
+  for (int b = 0; b < nbody; ++b)
+    if (body_names[b].empty()) body_names[b] = fmt::format("body {}", b + 1);
 }
 
 void FixCrushableTet::initialise_states()
@@ -843,19 +915,32 @@ double FixCrushableTet::contact_energy_total()
   return all;
 }
 
-// ---- global restart: the energy accumulators, summed over the ranks, go to rank 0 ----
+// ---- global restart: the energy accumulators, summed over the ranks, go to rank 0; then each
+// material's body, group, file, reference density and constants, so that a restart with other
+// materials is refused (restart()) instead of reading the old state as theirs ----
+
+namespace {
+// marks the material records after the energies (files without it predate them)
+constexpr double kMaterialRecordsTag = -7.20261220e77;
+constexpr int kRestartDoubles = 3;    // the particle count, the tag, the number of records
+}    // namespace
 
 void FixCrushableTet::write_restart(FILE *fp)
 {
   double total[NENERGY];
   MPI_Allreduce(energy, total, NENERGY, MPI_DOUBLE, MPI_SUM, world);
-  if (comm->me == 0) {
-    const double count = static_cast<double>(nparticles);
-    int size = (NENERGY + 1) * sizeof(double);
-    fwrite(&size, sizeof(int), 1, fp);
-    fwrite(total, sizeof(double), NENERGY, fp);
-    fwrite(&count, sizeof(double), 1, fp);
-  }
+  if (comm->me != 0) return;
+  std::string records;
+  for (const auto &b : bodies)
+    records += fmt::format("{}\n{}\n{}\n{:.17g}\n{}\n", b.body, b.group, b.file, b.material->reference_density(),
+                           b.material->constants().serialise());
+  const double header[kRestartDoubles] = {static_cast<double>(nparticles), kMaterialRecordsTag,
+                                          static_cast<double>(bodies.size())};
+  int size = (NENERGY + kRestartDoubles) * sizeof(double) + static_cast<int>(records.size()) + 1;
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(total, sizeof(double), NENERGY, fp);
+  fwrite(header, sizeof(double), kRestartDoubles, fp);
+  fwrite(records.c_str(), 1, records.size() + 1, fp);
 }
 
 void FixCrushableTet::restart(char *buf)
@@ -863,6 +948,85 @@ void FixCrushableTet::restart(char *buf)
   const auto *values = reinterpret_cast<const double *>(buf);
   for (int k = 0; k < NENERGY; ++k) energy[k] = comm->me == 0 ? values[k] : 0.0;
   nparticles = static_cast<bigint>(values[NENERGY]);
+  if (values[NENERGY + 1] != kMaterialRecordsTag) {
+    if (comm->me == 0)
+      error->warning(FLERR, "fix crushable/tet: this restart file predates the material records; the "
+                            "materials cannot be checked against those it was written with");
+    return;
+  }
+  const int nrecords = static_cast<int>(values[NENERGY + 2]);
+  std::string text(buf + (NENERGY + kRestartDoubles) * sizeof(double));
+  std::vector<RestartMaterial> written;
+  for (int r = 0; r < nrecords; ++r) {
+    RestartMaterial m;
+    auto next_line = [&text]() {
+      const auto end = text.find('\n');
+      std::string line = text.substr(0, end);
+      text.erase(0, end == std::string::npos ? text.size() : end + 1);
+      return line;
+    };
+    m.body = std::stoi(next_line());
+    m.group = next_line();
+    m.file = next_line();
+    m.density = std::stod(next_line());
+    const auto end = text.find("\n\n");    // serialise() ends with a newline; the record with another
+    m.constants = crushable::MaterialConstants::parse(text.substr(0, end));
+    text.erase(0, end == std::string::npos ? text.size() : end + 2);
+    written.push_back(m);
+  }
+  check_restart_materials(written);
+}
+
+// The materials of this fix against those the restart file was written with, body by body; the
+// element states then get this fix's material index of their body (the order of the 'material'
+// keywords may differ from the written one).
+void FixCrushableTet::check_restart_materials(const std::vector<RestartMaterial> &written)
+{
+  for (const auto &m : written)    // a body whose nodes all eroded has no nodes to tell its index
+    for (auto &b : bodies)
+      if (b.body < 0 && b.group == m.group) b.body = m.body;
+  assign_materials(false);
+  restart_material_map.assign(written.size(), -1);
+  for (std::size_t k = 0; k < written.size(); ++k) {
+    const auto &m = written[k];
+    const std::string name = body_name(m.body);    // collective: before any rank-0-only message
+    const int now = m.body < static_cast<int>(material_of_body.size()) ? material_of_body[m.body] : -1;
+    if (now < 0)
+      error->all(FLERR, "fix crushable/tet: body {} was written to the restart file with material {} and "
+                        "has none now; add 'material {} {}'", name, m.file, name, m.file);
+    const auto &b = bodies[now];
+    const auto &constants = b.material->constants();
+    if (constants.model != m.constants.model)
+      error->all(FLERR, "fix crushable/tet: body {} was written to the restart file as a {} (material {}) and "
+                        "is now given a {} ({}); its element state means something else in another model, "
+                        "so a restart cannot change it: give body {} a {} file, or start from the mesh",
+                 name, m.constants.model, m.file, constants.model, b.file, name,
+                 m.constants.model);
+    const auto changes = crushable::constant_changes(m.constants, constants);
+    if (b.material->reference_density() != m.density)
+      error->all(FLERR, "fix crushable/tet: body {}: the reference density of {} is {:.6g} kg/m^3, the restart "
+                        "file's material ({}) had {:.6g}; the nodes' masses were lumped from the written one, so "
+                        "no restart can change it (not even with new_constants yes): start from the mesh",
+                 name, b.file, b.material->reference_density(), m.file, m.density);
+    if (!changes.empty() && !new_constants) {
+      std::string list;
+      for (std::size_t c = 0; c < changes.size() && c < 4; ++c)
+        list += fmt::format("{}{} {} (restart file: {})", c == 0 ? "" : "; ", changes[c].name,
+                            changes[c].now.empty() ? "absent" : changes[c].now,
+                            changes[c].before.empty() ? "absent" : changes[c].before);
+      if (changes.size() > 4) list += fmt::format("; and {} more", changes.size() - 4);
+      error->all(FLERR, "fix crushable/tet: body {}: material {} differs from the one the restart file was "
+                        "written with ({}): {}. Use that file, or add 'new_constants yes' to go on from the "
+                        "written state with the new constants",
+                 name, b.file, m.file, list);
+    }
+    if (!changes.empty() && comm->me == 0)
+      error->warning(FLERR, "fix crushable/tet: body {} goes on from the restart file's state with {} changed "
+                            "constant(s) of {} (new_constants yes); stress, damage, porosity and the other "
+                            "internal variables are kept as written",
+                     name, changes.size(), b.file);
+    restart_material_map[k] = now;
+  }
 }
 
 // ---- per-atom arrays: grow, copy, exchange, restart ----
@@ -916,6 +1080,10 @@ void FixCrushableTet::unpack_restart(int nlocal, int nth)
                       "{}; use the same materials as when the restart was written",
                static_cast<int>(extra[nlocal][m]) - 1, nstate);
   std::copy(&extra[nlocal][m + 1], &extra[nlocal][m + 1] + nstate, state[nlocal]);
+  // the material index as this fix numbers the bodies' materials (check_restart_materials)
+  const int written = static_cast<int>(state[nlocal][kMaterial]) - 1;
+  if (written >= 0 && written < static_cast<int>(restart_material_map.size()))
+    state[nlocal][kMaterial] = restart_material_map[written] + 1;
 }
 
 int FixCrushableTet::size_restart(int)

@@ -27,6 +27,7 @@ FixStyle(crushable/tet,FixCrushableTet);
 #include <Eigen/Core>
 
 #include "core/erosion.h"
+#include "core/material_constants.h"
 
 namespace crushable {
 class ElementMaterial;
@@ -163,6 +164,16 @@ class FixCrushableTet : public Fix {
   };
   std::vector<BodyMaterial> bodies;
   std::vector<int> material_of_body;    // body index -> index into bodies, -1 if none
+  std::vector<std::string> body_names;  // the group read_mesh named after each body (find_body_names)
+  // a material as the restart file recorded it (write_restart)
+  struct RestartMaterial {
+    int body = -1;
+    std::string group, file;
+    double density = 0.0;
+    crushable::MaterialConstants constants;
+  };
+  std::vector<int> restart_material_map;    // written material index -> this fix's
+  bool new_constants = false;               // restart: go on from the state with changed constants
 
   int nstate;           // doubles per carrier: [0] material + 1 (0: not initialised), then state
   double **state;       // per-atom element state
@@ -219,7 +230,12 @@ class FixCrushableTet : public Fix {
   void convert_eroded();
   void expose_neighbours();
 
-  void assign_materials();
+  void assign_materials(bool at_definition);
+  bool unresolved_materials() const;
+  std::string body_name(int body);
+  std::string mesh_body_list();
+  void find_body_names();
+  void check_restart_materials(const std::vector<RestartMaterial> &written);
   void initialise_states();
   void lumped_masses(bool during_run);
   void element_loop(bool advance);

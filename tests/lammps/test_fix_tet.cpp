@@ -248,31 +248,6 @@ TEST_F(FixTet, RestartEndsWhereTheStraightRunEnds)
   EXPECT_NEAR(restarted, straight, 1e-9 * std::fabs(straight));
 }
 
-// A restart read back with a material of another model (state of another size) is refused with
-// what to do, rather than read as the wrong state.
-TEST_F(FixTet, RestartWithOtherMaterialsIsRefused)
-{
-  delete lmp;    // one LAMMPS instance at a time holds the plugin
-  lmp = nullptr;
-  const std::string restart = "fix_tet_materials_np" + std::to_string(nprocs()) + ".restart";
-  LAMMPS_NS::LAMMPS::argv args = {"crushable_test", "-log", "none", "-echo", "none", "-screen", "none", "-nocite"};
-  auto *a = new LAMMPS_NS::LAMMPS(args, MPI_COMM_WORLD);
-  for (const std::string &line : std::vector<std::string>{
-           "plugin load " CRUSHABLE_PLUGIN_FILE, "units si", "atom_style sphere", "atom_modify map array",
-           "boundary s s s", "newton on", "comm_modify vel yes cutoff 0.012", "crushable/read_mesh " + kBar,
-           "fix tet crushable_elements crushable/tet material bar " + kSAC7 + " dt/safety 0.5",
-           "fix nve crushable_nodes nve", "run 10 post no", "write_restart " + restart})
-    a->input->one(line);
-  delete a;
-  lmp = new LAMMPS_NS::LAMMPS(args, MPI_COMM_WORLD);
-  command("plugin load " CRUSHABLE_PLUGIN_FILE);
-  command("read_restart " + restart);
-  command("comm_modify vel yes cutoff 0.012");
-  expect_error("fix tet crushable_elements crushable/tet material bar " + kSteel,
-               "fix crushable/tet: the restart file's element state has [0-9]+ values, this fix [0-9]+; use the "
-               "same materials as when the restart was written");
-}
-
 // The probe velocity and one node's position after a piston run of the bar, on `comm`.
 std::pair<double, double> piston_run(MPI_Comm comm)
 {
@@ -347,17 +322,18 @@ TEST_F(FixTet, WrongSetUpsAreNamed)
   expect_error("run 0 post no", "needs 'newton on'");
   command("newton on off");    // pair newton on; the bond setting cannot change once the box exists
   command("unfix tet");
-  command("fix tet crushable_elements crushable/tet material nosuchgroup " + kSAC7);
-  expect_error("run 0 post no", "material for unknown group nosuchgroup");
+  // the materials are checked against the mesh's bodies at the fix's own command
+  expect_error("fix tet crushable_elements crushable/tet material nosuchgroup " + kSAC7,
+               "material for unknown group nosuchgroup; the mesh's bodies are plate, ball");
   command("unfix tet");
-  command("fix tet crushable_elements crushable/tet material crushable_nodes " + kSAC7);
-  expect_error("run 0 post no", "group crushable_nodes spans several bodies");
+  expect_error("fix tet crushable_elements crushable/tet material crushable_nodes " + kSAC7,
+               "group crushable_nodes spans several bodies");
   command("unfix tet");
-  command("fix tet crushable_elements crushable/tet material plate " + kSAC7);
-  expect_error("run 0 post no", "element [0-9]+ belongs to a body without a material");
+  expect_error("fix tet crushable_elements crushable/tet material plate " + kSAC7,
+               "body ball of the mesh has no material");
   command("unfix tet");
-  command("fix tet crushable_elements crushable/tet material plate " + kSAC7 + " material plate " + kSteel);
-  expect_error("run 0 post no", "body plate has two materials");
+  expect_error("fix tet crushable_elements crushable/tet material plate " + kSAC7 + " material plate " + kSteel,
+               "body plate has two materials");
   command("unfix tet");
   expect_error("compute e all crushable/energy", "needs exactly one argument");
   command("compute e all crushable/energy nve");

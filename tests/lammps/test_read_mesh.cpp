@@ -136,6 +136,26 @@ TEST_F(ReadMesh, ReadsAMeshWrittenByGmsh)
   EXPECT_NEAR(equal_variable("xlo"), -0.001, 1e-15);
 }
 
+TEST_F(ReadMesh, AMeshWithoutPhysicalVolumesIsOneBodyWithAWarning)
+{
+  // the two-body mesh with its volumes' physical tags removed
+  std::string text = slurp(kTwoBodies);
+  for (const auto &[from, to] : {std::pair<std::string, std::string>{"1 0 0 0 1 1 1 1 1 1 1", "1 0 0 0 1 1 1 0 1 1"},
+                                 {"2 0 0 2 1 1 3 1 2 0", "2 0 0 2 1 1 3 0 0"}})
+    text.replace(text.find(from), from.size(), to);
+  const std::string mesh = write_mesh("no_volumes", text);
+  const std::string log = "read_mesh_no_volumes_np" + std::to_string(nprocs()) + ".log";
+  command("log " + log);
+  command("crushable/read_mesh " + mesh);
+  command("log none");
+  EXPECT_EQ(group_count("body_1"), group_count("crushable_nodes"));
+  int me = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (me == 0)
+    EXPECT_THAT(slurp(log), ::testing::HasSubstr("has no physical volumes; all its tetrahedra form one body, group body_1. "
+                                      "Name the volumes in Gmsh"));
+}
+
 TEST_F(ReadMesh, IntoAnExistingBox)
 {
   command("region world block -1 2 -1 2 -1 4");

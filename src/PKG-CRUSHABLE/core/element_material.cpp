@@ -239,8 +239,11 @@ class MetalMaterial : public ElementMaterial {
 std::unique_ptr<ElementMaterial> load_element_material(const std::string &file)
 {
   const ParameterSet set = read_parameter_file(file, {concrete_schema(), johnson_cook_schema()});
-  if (set.model == concrete_schema().model) return std::make_unique<ConcreteMaterial>(concrete_parameters(set));
-  return std::make_unique<MetalMaterial>(metal_parameters(set));
+  std::unique_ptr<ElementMaterial> material;
+  if (set.model == concrete_schema().model) material = std::make_unique<ConcreteMaterial>(concrete_parameters(set));
+  else material = std::make_unique<MetalMaterial>(metal_parameters(set));
+  material->set_constants(material_constants(set));
+  return material;
 }
 
 }    // namespace crushable

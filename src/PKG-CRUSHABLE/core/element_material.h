@@ -3,12 +3,14 @@
 // and an update on that vector. One object per material file; the state lives elsewhere.
 #pragma once
 
+#include "material_constants.h"
 #include "material_point.h"
 #include "point_extent.h"
 #include "tensor.h"
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace crushable {
@@ -48,6 +50,13 @@ class ElementMaterial {
   virtual double conductivity() const = 0;
   virtual double specific_heat() const = 0;
   virtual void add_temperature(double *state, double dtheta) const = 0;
+
+  // The model's name and every constant of the file it was read from (restart checks).
+  const MaterialConstants &constants() const { return constants_; }
+  void set_constants(MaterialConstants c) { constants_ = std::move(c); }
+
+ private:
+  MaterialConstants constants_;
 };
 
 // Reads a material file of any known model (InputError on a bad file).

@@ -75,6 +75,9 @@ class ParameterSet {
   std::string option(const std::string &name) const;
   int option_line(const std::string &name) const;
   void set_option(const std::string &name, const std::string &choice, int line);
+  // every value (SI) and every option's choice, by name
+  const std::map<std::string, double> &values() const { return values_; }
+  const std::map<std::string, std::string> &options() const { return options_; }
 
  private:
   std::map<std::string, double> values_;
