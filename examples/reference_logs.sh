@@ -34,3 +34,4 @@ reference thin_plate thin_plate thin_plate.geo in.thin_plate thin_plate.msh
 reference perforation_small perforation perforation.geo in.perforation perforation_small.msh
 reference crushing_small crushing crushing.geo in.crushing crushing_small.msh
 reference taylor_bar taylor_bar taylor_bar.geo in.taylor_bar taylor_bar.msh
+reference template template scene.geo in.template scene.msh

@@ -47,7 +47,9 @@ add_executable(test_core
   core/test_johnson_cook.cpp
   core/test_metal_parameters.cpp
   core/test_mie_gruneisen.cpp
+  core/test_material_constants.cpp
   core/test_neighbour_search.cpp
+  core/test_output_schedule.cpp
   core/test_parameter_file.cpp
   core/test_sph_kernel.cpp
   core/test_tet_adjacency.cpp
@@ -69,6 +71,7 @@ add_executable(test_lammps
   lammps/test_fix_tet.cpp
   lammps/test_fix_tet_plasticity.cpp
   lammps/test_contact_erosion.cpp
+  lammps/test_decomposition.cpp
   lammps/test_fragments.cpp
   lammps/test_read_mesh.cpp
   lammps/test_restart_materials.cpp
@@ -92,6 +95,13 @@ endif()
 add_test(NAME lammps_serial COMMAND test_lammps)
 add_test(NAME lammps_mpi2 COMMAND ${MPIEXEC_EXECUTABLE} ${MPI_ROOT_FLAGS} --oversubscribe
          ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:test_lammps>)
+# rank boundaries in two and three directions (2 x 2 x 1, 2 x 2 x 2) against one rank
+foreach(n 4 8)
+  add_test(NAME lammps_mpi${n} COMMAND ${MPIEXEC_EXECUTABLE} ${MPI_ROOT_FLAGS} --oversubscribe
+           ${MPIEXEC_NUMPROC_FLAG} ${n} $<TARGET_FILE:test_lammps> --gtest_filter=Decomposition.*)
+  set_tests_properties(lammps_mpi${n} PROPERTIES FIXTURES_REQUIRED gmsh_meshes
+    ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+endforeach()
 # the ParaView files the serial run writes, read back by VTK itself (python3-vtk9)
 add_test(NAME vtu_readable_by_vtk
          COMMAND ${CRUSHABLE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_vtu.py
@@ -171,6 +181,35 @@ set_tests_properties(example_perforation_paper_reference_row PROPERTIES
 # balance below 5e-3 (volumetric nodal; in.taylor_bar, doc/taylor_bar.md)
 crushable_example(taylor_bar taylor_bar/taylor_bar.geo taylor_bar/in.taylor_bar taylor_bar.msh
   "taylor: differences from the experiment: Lf [-0-9.]+%, Df [-0-9.]+%")
+
+# the template scene a user copies (examples/template, doc/template_scene.md) with its defaults, on
+# 1 and 2 ranks (own file names, as they run side by side), then the post-processing it names, the
+# fragment tool on the serial run's records (vtu_readable_by_vtk reads a binary frame with VTK)
+add_test(NAME gmsh_template COMMAND ${GMSH_PROGRAM} -3 ${EXAMPLES}/template/scene.geo -o ${TEST_BINARY_DATA}/template_scene.msh -v 2)
+set_tests_properties(gmsh_template PROPERTIES FIXTURES_SETUP mesh_template)
+foreach(np 1 2)
+  set(run ${CMAKE_BINARY_DIR}/bin/lmp)
+  if(np EQUAL 2)
+    set(run ${MPIEXEC_EXECUTABLE} ${MPI_ROOT_FLAGS} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2 ${run})
+  endif()
+  add_test(NAME example_template_np${np}
+           COMMAND ${run} -in ${EXAMPLES}/template/in.template -var mesh template_scene.msh -var tag template_np${np}
+                   -log none -echo none
+           WORKING_DIRECTORY ${TEST_BINARY_DATA})
+  set_tests_properties(example_template_np${np} PROPERTIES
+    FIXTURES_REQUIRED mesh_template
+    ENVIRONMENT "OMP_NUM_THREADS=1"
+    PASS_REGULAR_EXPRESSION "template: at 15\\.[0-9]+ us the projectile moves at [0-9.]+ m/s.*energy balance error"
+    FAIL_REGULAR_EXPRESSION "CHECK FAILED|ERROR")
+endforeach()
+set_tests_properties(example_template_np1 PROPERTIES FIXTURES_SETUP template_outputs)
+add_test(NAME template_post_processing
+         COMMAND ${CRUSHABLE_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/crushable-fragments template_np1_fragments.csv
+                 --types 5 --out template_np1 --no-plots
+         WORKING_DIRECTORY ${TEST_BINARY_DATA})
+set_tests_properties(template_post_processing PROPERTIES FIXTURES_REQUIRED template_outputs)
+set_tests_properties(template_post_processing PROPERTIES
+  PASS_REGULAR_EXPRESSION "snapshot used: step [0-9]+, time 1\\.5[0-9]*e-05 s, [0-9]+ particle rows.*the last of 7 snapshots")
 
 # ---- the material figures (doc/materials.md): the script runs, and compaction dissipates (27) ----
 add_test(NAME material_figures

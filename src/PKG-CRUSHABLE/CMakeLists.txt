@@ -16,6 +16,7 @@ add_library(crushable_core STATIC
   core/metal_parameters.cpp
   core/mie_gruneisen.cpp
   core/neighbour_search.cpp
+  core/output_schedule.cpp
   core/parameter_file.cpp
   core/sph_kernel.cpp
   core/tensor.cpp
@@ -28,7 +29,8 @@ add_library(crushable_core STATIC
   core/vtu_writer.cpp
 )
 target_include_directories(crushable_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(crushable_core PUBLIC Eigen3::Eigen)
+find_package(ZLIB REQUIRED)    # compressed ParaView frames (core/vtu_writer.cpp)
+target_link_libraries(crushable_core PUBLIC Eigen3::Eigen PRIVATE ZLIB::ZLIB)
 set_target_properties(crushable_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(crushable_core PRIVATE -Wall -Wextra -Wpedantic)
 crushable_sanitize(crushable_core)

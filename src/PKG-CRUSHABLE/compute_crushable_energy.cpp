@@ -38,7 +38,12 @@ ComputeCrushableEnergy::ComputeCrushableEnergy(LAMMPS *lmp, int narg, char **arg
   fix_id = arg[3];
   vector_flag = 1;
   size_vector = 11;
-  extvector = 1;
+  // energies are extensive (thermo_modify norm yes divides them by the atom count); value 4, the
+  // relative balance error, is a ratio and is not
+  extvector = -1;
+  extlist = new int[size_vector];
+  for (int k = 0; k < size_vector; ++k) extlist[k] = 1;
+  extlist[3] = 0;
   vector = new double[size_vector];
 }
 

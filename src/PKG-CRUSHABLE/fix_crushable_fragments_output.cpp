@@ -1,9 +1,10 @@
 /* ----------------------------------------------------------------------
-   crushable: fix ID group crushable/fragments/output fix-ID N file
+   crushable: fix ID group crushable/fragments/output fix-ID N file [every T] [final yes|no]
 
    Writes, as the run goes, one CSV line per conversion of an element of the group into a particle
-   (kind 0, the step it happened) and, every N steps, one line per particle of the group (kind 1, a
-   snapshot; N = 0: events only). Columns (SI units):
+   (kind 0, the step it happened) and one line per particle of the group (kind 1, a snapshot) every
+   N steps, or each time the simulated time passes a multiple of T (every T, with N = 0), and at the
+   end of each run (final yes, the default). Columns (SI units):
      kind,step,time,id,type,x,y,z,vx,vy,vz,mass,b,fragments,fragment_mass,D,strain_rate,t_F,rho_0
    b, fragments, fragment_mass, strain_rate and t_F as compute crushable/fragments/atom (energetic
    theory, eq. 32); rho_0 the reference density of the particle's material. Rank 0 writes and flushes after every step it writes, so a run that stops or
@@ -17,6 +18,7 @@
 
 #include "core/element_material.h"
 #include "core/fragments.h"
+#include "core/output_schedule.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -35,17 +37,37 @@ constexpr int kRecord = 19;    // values per line
 }
 
 FixCrushableFragmentsOutput::FixCrushableFragmentsOutput(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), elements(nullptr), snapshot_every(0), fp(nullptr), events_done(-1)
+    Fix(lmp, narg, arg), elements(nullptr), fp(nullptr), events_done(-1)
 {
-  if (narg != 6) error->all(FLERR, "fix crushable/fragments/output needs: fix-ID N file");
+  if (narg < 6) error->all(FLERR, "fix crushable/fragments/output needs: fix-ID N file [every T] [final yes|no]");
   if (strcmp(update->unit_style, "si") != 0)
     error->all(FLERR, "fix crushable/fragments/output requires 'units si' (the crushable package works in "
                       "SI units throughout); the input has 'units {}'", update->unit_style);
   fix_id = arg[3];
-  snapshot_every = utils::inumeric(FLERR, arg[4], false, lmp);
+  const int snapshot_every = utils::inumeric(FLERR, arg[4], false, lmp);
   if (snapshot_every < 0)
-    error->all(FLERR, "fix crushable/fragments/output: N must be >= 0 (0: conversion events only), got {}", snapshot_every);
+    error->all(FLERR, 4, "fix crushable/fragments/output: N must be >= 0 (0: no snapshots by step), got {}",
+               snapshot_every);
+  if (snapshot_every > 0) schedule = crushable::OutputSchedule::every_steps(snapshot_every);
   file = arg[5];
+  for (int iarg = 6; iarg < narg; iarg += 2) {
+    const std::string key = arg[iarg];
+    if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix crushable/fragments/output " + key, error);
+    if (key == "every") {
+      const double interval = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(interval > 0.0))
+        error->all(FLERR, iarg + 1, "fix crushable/fragments/output: every T needs a simulated time T > 0 s, got {}",
+                   interval);
+      if (snapshot_every > 0)
+        error->all(FLERR, iarg, "fix crushable/fragments/output: snapshots every {} steps or every {} s, not both; "
+                                "give N = 0 with every T", snapshot_every, interval);
+      schedule = crushable::OutputSchedule::every_time(interval);
+    } else if (key == "final") {
+      final_snapshot = utils::logical(FLERR, arg[iarg + 1], false, lmp) != 0;
+    } else {
+      error->all(FLERR, iarg, "fix crushable/fragments/output: unknown keyword '{}'; expected every or final", key);
+    }
+  }
   nevery = 1;
   if (comm->me == 0) {
     fp = fopen(file.c_str(), "w");
@@ -80,12 +102,24 @@ void FixCrushableFragmentsOutput::init()
 void FixCrushableFragmentsOutput::setup(int)
 {
   if (events_done < 0) events_done = update->ntimestep;    // earlier conversions are not events of this run
+  schedule.start(simulated_time());
 }
 
 void FixCrushableFragmentsOutput::end_of_step()
 {
   write(false);
-  if (snapshot_every > 0 && update->ntimestep % snapshot_every == 0) write(true);
+  if (schedule.due(update->ntimestep, simulated_time())) write(true);
+}
+
+// the state at the end of every run, which the post-processing takes by default
+void FixCrushableFragmentsOutput::post_run()
+{
+  if (final_snapshot && last_snapshot != update->ntimestep) write(true);
+}
+
+double FixCrushableFragmentsOutput::simulated_time() const
+{
+  return update->atime + (update->ntimestep - update->atimestep) * update->dt;
 }
 
 void FixCrushableFragmentsOutput::add_record(std::vector<double> &buf, int i, int kind)
@@ -95,7 +129,7 @@ void FixCrushableFragmentsOutput::add_record(std::vector<double> &buf, int i, in
   p.mass = atom->rmass[i];
   p.fragment_size = s.fragment_size;
   p.density = elements->reference_density(i);
-  const double time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+  const double time = simulated_time();
   const double values[kRecord] = {static_cast<double>(kind), static_cast<double>(update->ntimestep), time,
                                   static_cast<double>(atom->tag[i]), static_cast<double>(atom->type[i]),
                                   atom->x[i][0], atom->x[i][1], atom->x[i][2], atom->v[i][0], atom->v[i][1],
@@ -115,6 +149,7 @@ void FixCrushableFragmentsOutput::write(bool snapshot)
     if (snapshot || elements->conversion_step(i) > events_done) add_record(mine, i, snapshot ? 1 : 0);
   }
   if (!snapshot) events_done = update->ntimestep;
+  else last_snapshot = update->ntimestep;
   int n = static_cast<int>(mine.size());
   std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
   MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);

@@ -13,6 +13,8 @@ FixStyle(crushable/fragments/output,FixCrushableFragmentsOutput);
 
 #include "fix.h"
 
+#include "core/output_schedule.h"
+
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -27,13 +29,17 @@ class FixCrushableFragmentsOutput : public Fix {
   void init() override;
   void setup(int) override;
   void end_of_step() override;
+  void post_run() override;
 
  private:
   std::string fix_id, file;
   class FixCrushableTet *elements;
-  int snapshot_every;
+  crushable::OutputSchedule schedule;    // snapshots every N steps or every T of simulated time
+  bool final_snapshot = true;            // a snapshot at the end of each run
+  bigint last_snapshot = -1;             // step of the last snapshot written
   FILE *fp;
   bigint events_done;    // conversion events up to this step are written
+  double simulated_time() const;
   void write(bool snapshot);
   void add_record(std::vector<double> &buf, int i, int kind);
 };

@@ -253,6 +253,7 @@ void FixCrushableTet::init()
   surface_bit = group->bitmask[group->find(CrushableMesh::kSurfaceGroup)];
 
   assign_materials(false);
+  warn_without_contact();
 }
 
 // Body index of each material's node group: nodes of body b have atom type b + 1 (read_mesh).
@@ -301,6 +302,23 @@ void FixCrushableTet::assign_materials(bool at_definition)
     if (material_of_body[b] < 0 && !(at_definition && nbody > 0 && unresolved_materials()))
       error->all(FLERR, "fix crushable/tet: body {} of the mesh has no material; add 'material {} <file>' "
                         "(the mesh's bodies are {})", body_name(b), body_name(b), mesh_body_list());
+}
+
+// Bodies without pair crushable/contact pass through each other and the run ends without a word;
+// bodies that never meet are a valid run, so a warning, once per fix.
+void FixCrushableTet::warn_without_contact()
+{
+  if (contact_warned || force->pair_match("crushable/contact", 0)) return;
+  const int nbody = body_count();
+  if (nbody < 2) return;
+  const std::string names = mesh_body_list();    // collective
+  contact_warned = true;
+  if (comm->me == 0)
+    error->warning(FLERR, "fix crushable/tet: the mesh has {} bodies ({}) and no pair style crushable/contact, "
+                          "so they pass through each other; add 'pair_style crushable/contact {}' (with "
+                          "crushable/sph: 'pair_style hybrid/overlay crushable/contact {} crushable/sph {}') "
+                          "and 'pair_coeff * * crushable/contact E*'",
+                   nbody, names, id, id, id);
 }
 
 bool FixCrushableTet::unresolved_materials() const

@@ -232,6 +232,8 @@ class FixCrushableTet : public Fix {
 
   void assign_materials(bool at_definition);
   bool unresolved_materials() const;
+  void warn_without_contact();
+  bool contact_warned = false;
   std::string body_name(int body);
   std::string mesh_body_list();
   void find_body_names();

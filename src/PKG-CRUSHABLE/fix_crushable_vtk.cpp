@@ -1,9 +1,11 @@
 /* ----------------------------------------------------------------------
-   crushable: fix ID group crushable/vtk N prefix tet-fix-ID
+   crushable: fix ID group crushable/vtk N prefix tet-fix-ID [every T] [final yes|no] [format binary|ascii]
 
-   Every N steps (and at the start of each run) writes prefix_STEP.vtu, the mesh with its node
-   velocities and the element fields of fix crushable/tet tet-fix-ID, and rewrites prefix.pvd, the
-   time series ParaView opens. The data of all ranks is gathered on rank 0, which writes.
+   Every N steps, or each time the simulated time passes a multiple of T, and at the start and the
+   end of each run, writes prefix_STEP.vtu, the group's nodes and the elements whose four nodes are
+   in the group, with the node velocities and the element fields of fix crushable/tet tet-fix-ID,
+   and rewrites prefix.pvd, the time series ParaView opens. The data of all ranks is gathered on
+   rank 0, which writes (raw binary by default, as ParaView's own writers do).
 ------------------------------------------------------------------------- */
 
 #include "fix_crushable_vtk.h"
@@ -18,6 +20,7 @@
 #include "error.h"
 #include "group.h"
 #include "modify.h"
+#include "platform.h"
 #include "update.h"
 
 #include <algorithm>
@@ -53,11 +56,45 @@ std::vector<double> gather(const std::vector<double> &mine, MPI_Comm world, int 
 FixCrushableVtk::FixCrushableVtk(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), tet(nullptr), nodes_index(-1), last_written(-1)
 {
-  if (narg != 6) error->all(FLERR, "fix crushable/vtk needs: N prefix tet-fix-ID");
-  nevery = utils::inumeric(FLERR, arg[3], false, lmp);
-  if (nevery <= 0) error->all(FLERR, 3, "fix crushable/vtk N must be > 0, got {}", nevery);
+  if (narg < 6)
+    error->all(FLERR, "fix crushable/vtk needs: N prefix tet-fix-ID [every T] [final yes|no] [format binary|ascii]");
+  const int every_steps = utils::inumeric(FLERR, arg[3], false, lmp);
+  if (every_steps < 0) error->all(FLERR, 3, "fix crushable/vtk N must be >= 0 (0: with every T), got {}", every_steps);
+  if (every_steps > 0) schedule = crushable::OutputSchedule::every_steps(every_steps);
   prefix = arg[4];
   tet_id = arg[5];
+  for (int iarg = 6; iarg < narg; iarg += 2) {
+    const std::string key = arg[iarg];
+    if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix crushable/vtk " + key, error);
+    const std::string value = arg[iarg + 1];
+    if (key == "every") {
+      const double interval = utils::numeric(FLERR, value, false, lmp);
+      if (!(interval > 0.0))
+        error->all(FLERR, iarg + 1, "fix crushable/vtk: every T needs a simulated time T > 0 s, got {}", interval);
+      if (every_steps > 0)
+        error->all(FLERR, iarg, "fix crushable/vtk: frames every {} steps or every {} s, not both; give N = 0 "
+                                "with every T", every_steps, interval);
+      schedule = crushable::OutputSchedule::every_time(interval);
+    } else if (key == "final") {
+      final_frame = utils::logical(FLERR, value, false, lmp) != 0;
+    } else if (key == "format" && (value == "binary" || value == "ascii")) {
+      encoding = value == "binary" ? crushable::VtuEncoding::binary : crushable::VtuEncoding::ascii;
+    } else {
+      error->all(FLERR, iarg, "fix crushable/vtk: unknown keyword '{} {}'; expected every T, final yes|no or "
+                              "format binary|ascii", key, value);
+    }
+  }
+  if (!schedule.periodic())
+    error->all(FLERR, 3, "fix crushable/vtk: N = 0 needs 'every T' (frames by simulated time)");
+  // the folder of the frames: made here, so that a path that cannot be written fails at this command
+  const std::string folder = platform::path_dirname(prefix);
+  int made = 1;
+  if (comm->me == 0 && folder != "." && !platform::path_is_directory(folder))
+    made = platform::mkdir(folder) == 0 && platform::path_is_directory(folder);
+  MPI_Bcast(&made, 1, MPI_INT, 0, world);
+  if (!made)
+    error->all(FLERR, 4, "fix crushable/vtk: cannot create the folder {} of the prefix {}: {}", folder, prefix,
+               utils::getsyserror());
 }
 
 int FixCrushableVtk::setmask()
@@ -77,12 +114,31 @@ void FixCrushableVtk::init()
 
 void FixCrushableVtk::setup(int)
 {
+  schedule.start(simulated_time());
   write_frame();
 }
 
 void FixCrushableVtk::end_of_step()
 {
-  write_frame();
+  if (schedule.due(update->ntimestep, simulated_time())) write_frame();
+}
+
+void FixCrushableVtk::post_run()
+{
+  if (final_frame) write_frame();    // once: a frame of this step is not written twice
+}
+
+double FixCrushableVtk::simulated_time() const
+{
+  return update->atime + (update->ntimestep - update->atimestep) * update->dt;
+}
+
+// Node with ID tag in this fix's group, from its local or ghost copy (LAMMPS communicates the
+// masks of ghosts); false if it is not known on this rank.
+bool FixCrushableVtk::node_in_group(tagint tag) const
+{
+  const int m = atom->map(tag);
+  return m >= 0 && (atom->mask[m] & groupbit);
 }
 
 void FixCrushableVtk::write_frame()
@@ -95,11 +151,14 @@ void FixCrushableVtk::write_frame()
   double **x = atom->x, **v = atom->v;
   double **fields = tet->array_atom;
   for (int i = 0; i < atom->nlocal; ++i) {
-    if (atom->mask[i] & nodes_bit) {
+    if ((atom->mask[i] & nodes_bit) && (atom->mask[i] & groupbit)) {
       nodes.insert(nodes.end(), {static_cast<double>(atom->tag[i]), x[i][0], x[i][1], x[i][2], v[i][0],
                                  v[i][1], v[i][2]});
     } else if ((atom->mask[i] & elements_bit) && fields[i][14] > 0.0) {
-      for (int k = 0; k < 4; ++k) elements.push_back(atom->iarray[nodes_index][i][k]);
+      const int *tags = atom->iarray[nodes_index][i];
+      if (!(node_in_group(tags[0]) && node_in_group(tags[1]) && node_in_group(tags[2]) && node_in_group(tags[3])))
+        continue;
+      for (int k = 0; k < 4; ++k) elements.push_back(tags[k]);
       elements.insert(elements.end(), fields[i], fields[i] + kElementFields);
     }
   }
@@ -141,10 +200,9 @@ void FixCrushableVtk::write_frame()
       for (auto &s : scalars) mesh.cell_fields.push_back(std::move(s));
       mesh.cell_fields.push_back(std::move(stress));
       const std::string file = fmt::format("{}_{}.vtu", prefix, update->ntimestep);
-      crushable::write_vtu(file, mesh);
+      crushable::write_vtu(file, mesh, encoding);
       const auto slash = file.find_last_of('/');
-      frames.emplace_back(update->atime + (update->ntimestep - update->atimestep) * update->dt,
-                          slash == std::string::npos ? file : file.substr(slash + 1));
+      frames.emplace_back(simulated_time(), slash == std::string::npos ? file : file.substr(slash + 1));
       crushable::write_pvd(prefix + ".pvd", frames);
     } catch (const crushable::InputError &e) {
       failure = e.what();

@@ -12,6 +12,9 @@ FixStyle(crushable/vtk,FixCrushableVtk);
 
 #include "fix.h"
 
+#include "core/output_schedule.h"
+#include "core/vtu_writer.h"
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,12 +28,18 @@ class FixCrushableVtk : public Fix {
   void init() override;
   void setup(int) override;
   void end_of_step() override;
+  void post_run() override;
 
  private:
   std::string prefix, tet_id;
   class Fix *tet;
   int nodes_index;
   bigint last_written;
+  crushable::OutputSchedule schedule;    // frames every N steps or every T of simulated time
+  bool final_frame = true;               // a frame at the end of each run
+  crushable::VtuEncoding encoding = crushable::VtuEncoding::binary;
+  double simulated_time() const;
+  bool node_in_group(tagint tag) const;
   std::vector<std::pair<double, std::string>> frames;
   void write_frame();
 };

@@ -57,7 +57,7 @@ constexpr double kVolumeOfRadius = 1.6119919540164696;
 }
 
 PairCrushableSph::PairCrushableSph(LAMMPS *lmp) :
-    Pair(lmp), elements(nullptr), eta(1.3), alpha(1.0), beta(2.0), correction(true), nbodies(1), hmax(0.0),
+    Pair(lmp), elements(nullptr), eta(1.3), alpha(1.0), beta(2.0), correction(false), nbodies(1), hmax(0.0),
     particles_bit(0), comm_size(kData)
 {
   single_enable = 0;

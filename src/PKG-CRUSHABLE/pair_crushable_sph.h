@@ -45,7 +45,8 @@ class PairCrushableSph : public Pair {
   FixCrushableTet *elements;
   double eta;                  // h = eta V_0^(1/3)
   double alpha, beta;          // Monaghan's artificial viscosity
-  bool correction;             // corrected velocity gradient (keyword correction)
+  bool correction;             // corrected velocity gradient (keyword correction; default no: the raw
+                               // gradient is conjugate to the forces, so the energy balance closes)
   int nbodies;                 // bodies of crushable/read_mesh (= the node types)
   double hmax;                 // largest smoothing length (m)
   int particles_bit;

@@ -6,6 +6,8 @@
 #include "atom.h"
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -313,7 +315,7 @@ std::vector<double> affine_core_stress(LAMMPS_NS::LAMMPS *l, bool particles)
   auto lines = set_up(kCube, 0.006);
   for (const std::string &line :
        {"fix tet crushable_elements crushable/tet material cube " + kSteel + (particles ? " erosion 1e-12" : " erosion none"),
-        std::string("pair_style crushable/sph tet"), std::string("pair_coeff * *"),
+        std::string("pair_style crushable/sph tet correction yes"), std::string("pair_coeff * *"),
         std::string("fix nve crushable_nodes nve"), std::string("fix pnve crushable_particles nve"),
         std::string("variable vx atom 200.0*(y-0.01)+100.0*(x-0.01)"),
         std::string("variable vy atom -50.0*(x-0.01)+70.0*(z-0.01)"),
@@ -408,6 +410,45 @@ TEST_F(ContactErosion, SetUpErrorsAreNamed)
   expect_error("run 0", "nothere is not the ID of a fix crushable/tet");
   expect_error("pair_style crushable/sph tet eta 5", "eta must be in \\[0.8, 3\\]");
   expect_error("pair_style crushable/sph tet wrong", "unknown or incomplete keyword 'wrong'");
+}
+
+TEST_F(ContactErosion, BodiesWithoutContactAreWarnedAbout)
+{
+  // two bodies and no contact pair: they would pass through each other; the set-up says so once
+  run_lines(set_up(CRUSHABLE_TEST_DATA "/two_bodies.msh", 3.0));
+  command("fix tet crushable_elements crushable/tet material plate " + kSAC7 + " material ball " + kSteel);
+  command("fix nve crushable_nodes nve");
+  const std::string log = CRUSHABLE_TEST_BINARY_DATA "/no_contact_np" + std::to_string(nprocs()) + ".log";
+  auto warnings = [&]() {
+    std::ifstream in(log);
+    std::string line;
+    int n = 0;
+    while (std::getline(in, line))
+      n += line.find("no pair style crushable/contact, so they pass through each other") != std::string::npos;
+    return n;
+  };
+  int me = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  command("log " + log);
+  command("run 0 post no");
+  command("run 0 post no");
+  command("log none");
+  if (me == 0) {
+    EXPECT_EQ(warnings(), 1);
+    std::ifstream in(log);
+    std::stringstream text;
+    text << in.rdbuf();
+    EXPECT_THAT(text.str(), ::testing::HasSubstr("the mesh has 2 bodies (plate, ball)"));
+  }
+  // with the contact pair: no warning
+  command("unfix tet");
+  command("fix tet crushable_elements crushable/tet material plate " + kSAC7 + " material ball " + kSteel);
+  command("pair_style crushable/contact tet");
+  command("pair_coeff * * 1e9");
+  command("log " + log);
+  command("run 0 post no");
+  command("log none");
+  if (me == 0) EXPECT_EQ(warnings(), 0);
 }
 
 // A particle given a NaN velocity between reneighbourings (LAMMPS's skin check never fires on a

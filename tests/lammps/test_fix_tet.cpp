@@ -10,6 +10,7 @@
 #include "update.h"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -151,6 +152,33 @@ TEST_F(FixTet, VibratingBlockConservesEnergy)
   EXPECT_NEAR(equal_variable("c_balance[3]"), equal_variable("v_etot"), 1e-12 * e0);
   EXPECT_LT(std::fabs(equal_variable("c_balance[4]")), 0.005);
   EXPECT_LT(equal_variable("c_ke"), 0.99 * e0) << "the block did not deform";
+}
+
+TEST_F(FixTet, NormalisedThermoKeepsTheRelativeBalanceError)
+{
+  // with thermo_modify norm yes the energies are printed per atom, the relative balance error as it is
+  mesh(kBox);
+  command("fix tet crushable_elements crushable/tet material block " + kSteel + " dt/safety 0.5");
+  command("fix nve crushable_nodes nve");
+  command("velocity crushable_nodes ramp vy -1 1 x 0 0.02");
+  command("compute e crushable_nodes crushable/energy tet");
+  const std::string log = CRUSHABLE_TEST_BINARY_DATA "/norm_np" + std::to_string(nprocs()) + ".log";
+  command("log " + log);
+  command("thermo_style custom step c_e[1] c_e[4]");
+  command("thermo_modify norm yes format float %.12g");
+  command("run 200 post no");
+  command("log none");
+  const double ke = equal_variable("c_e[1]"), error = equal_variable("c_e[4]");
+  const double natoms = static_cast<double>(lmp->atom->natoms);
+  ASSERT_NE(error, 0.0) << "a zero error cannot tell a normalised value from a raw one";
+  std::ifstream in(log);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (line.rfind("       200 ", 0) == 0) last = line;
+  double step = 0.0, ke_printed = 0.0, error_printed = 0.0;
+  ASSERT_EQ(std::sscanf(last.c_str(), "%lf %lf %lf", &step, &ke_printed, &error_printed), 3) << last;
+  EXPECT_NEAR(ke_printed, ke / natoms, 1e-9 * ke / natoms);
+  EXPECT_NEAR(error_printed, error, 1e-9 * std::fabs(error));
 }
 
 TEST_F(FixTet, RigidTranslationHasNoStress)
@@ -405,6 +433,51 @@ TEST_F(FixTet, WritesParaViewFiles)
     for (auto at = ss.str().find("<DataSet"); at != std::string::npos; at = ss.str().find("<DataSet", at + 1)) ++frames;
     EXPECT_EQ(frames, 3);
   }
+}
+
+TEST_F(FixTet, ParaViewFramesByTimeOfOneBody)
+{
+  // the plate of the two-body mesh only, into a folder the fix creates, a frame whenever the time
+  // passes a multiple of 25 ns (steps of 10 ns: steps 3, 5, 8, 10, 13), one at the start and one at
+  // the end of each run unless that step has one (the frame at step 14 comes from 'final')
+  command("units si");
+  command("atom_style sphere");
+  command("atom_modify map array");
+  command("boundary s s s");
+  command("newton on");
+  command("comm_modify vel yes cutoff 3.0");
+  command("crushable/read_mesh " CRUSHABLE_TEST_DATA "/two_bodies.msh");
+  command("fix tet crushable_elements crushable/tet material plate " + kSAC7 + " material ball " + kSteel);
+  command("fix nve crushable_nodes nve");
+  command("velocity plate set 0 0 1.0");
+  const std::string folder = CRUSHABLE_TEST_BINARY_DATA "/vtk_by_time_np" + std::to_string(nprocs());
+  const std::string prefix = folder + "/frames/plate";
+  expect_error("fix out plate crushable/vtk 5 " + prefix + " tet every 1e-8", "not both; give N = 0 with every T");
+  expect_error("fix out plate crushable/vtk 0 " + prefix + " tet", "N = 0 needs 'every T'");
+  command("fix out plate crushable/vtk 0 " + prefix + " tet every 2.5e-8 format ascii");
+  command("timestep 1e-8");
+  command("run 10 post no");
+  command("run 4 post no");
+  int me = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (me != 0) return;
+  for (int step : {0, 3, 5, 8, 10, 13, 14}) {
+    std::ifstream in(prefix + "_" + std::to_string(step) + ".vtu");
+    ASSERT_TRUE(in.good()) << "no frame at step " << step;
+    std::stringstream ss;
+    ss << in.rdbuf();
+    // the plate: 8 nodes, 5 tetrahedra (the ball's 4 nodes and 1 tetrahedron left out)
+    EXPECT_NE(ss.str().find("NumberOfPoints=\"8\" NumberOfCells=\"5\""), std::string::npos) << "step " << step;
+    EXPECT_NE(ss.str().find("format=\"ascii\""), std::string::npos);
+  }
+  for (int step : {1, 2, 4, 6, 7, 9, 11, 12})
+    EXPECT_FALSE(std::ifstream(prefix + "_" + std::to_string(step) + ".vtu").good()) << "a frame at step " << step;
+  std::ifstream pvd(prefix + ".pvd");
+  std::stringstream ss;
+  ss << pvd.rdbuf();
+  int frames = 0;
+  for (auto at = ss.str().find("<DataSet"); at != std::string::npos; at = ss.str().find("<DataSet", at + 1)) ++frames;
+  EXPECT_EQ(frames, 7);    // each step once, though step 10 ends one run and starts the next
 }
 
 TEST_F(FixTet, HeatConductionFollowsTheErfSolution)

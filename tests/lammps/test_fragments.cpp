@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -133,6 +134,42 @@ TEST_F(Fragments, RecordsForThePostProcessingTool)
   }
   EXPECT_EQ(events, particles);    // each conversion once
   EXPECT_EQ(snapshot_lines, particles);
+}
+
+TEST_F(Fragments, RecordsByTimeAndAtTheEndOfTheRun)
+{
+  // snapshots each 0.15 us of simulated time (steps of 10 ns: steps 15, 30, 45, 60), and, in a run
+  // shorter than N = 1000 steps, the final snapshot at the end of the run
+  const std::string base = "fragments_by_time_np" + std::to_string(nprocs());
+  auto lines = exploding_cube();
+  lines.insert(lines.end() - 1, "fix by_time all crushable/fragments/output tet 0 " + base + "_time.csv every 1.5e-7");
+  lines.insert(lines.end() - 1, "fix by_step all crushable/fragments/output tet 1000 " + base + "_step.csv");
+  for (const auto &l : lines) command(l);
+  expect_error("fix bad all crushable/fragments/output tet 10 bad.csv every 1e-6", "not both; give N = 0 with every T");
+  expect_error("fix bad all crushable/fragments/output tet 0 bad.csv every 0", "needs a simulated time T > 0 s");
+  int me = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  const double particles = equal_variable("count(crushable_particles)");
+  if (me != 0) return;
+  auto snapshot_steps = [](const std::string &file) {
+    std::ifstream in(file);
+    std::map<long, int> rows;
+    std::string line;
+    while (std::getline(in, line))
+      if (line.rfind("1,", 0) == 0) ++rows[std::stol(line.substr(2, line.find(',', 2) - 2))];
+    return rows;
+  };
+  const auto by_time = snapshot_steps(base + "_time.csv");
+  EXPECT_EQ(by_time.size(), 4u);
+  for (long step : {15L, 30L, 45L, 60L}) {
+    ASSERT_TRUE(by_time.count(step)) << "no snapshot at step " << step;
+    EXPECT_GT(by_time.at(step), 0);
+  }
+  EXPECT_EQ(by_time.at(60), particles);
+  const auto by_step = snapshot_steps(base + "_step.csv");
+  ASSERT_EQ(by_step.size(), 1u);
+  EXPECT_EQ(by_step.begin()->first, 60);
+  EXPECT_EQ(by_step.begin()->second, particles);
 }
 
 TEST_F(Fragments, IntactPiecesAreConnectedElements)
