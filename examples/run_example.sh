@@ -22,7 +22,7 @@ gmsh -3 "$here/thin_plate/thin_plate.geo" -o thin_plate.msh -v 2 >> gmsh.log 2>&
 # the paper's perforation (Sec. 5.1) on the small mesh, to 150 us: the Table 3 row and the checks
 gmsh -3 "$here/perforation/perforation.geo" -o perforation_small.msh -v 2 >> gmsh.log 2>&1 || { cat gmsh.log; exit 1; }
 "$lmp" -in "$here/perforation/in.perforation" -var mesh perforation_small.msh -log log.perforation_small \
-  | grep -E "^(perforation|Table|fragments|conservation|Fig|.*CHECK FAILED)"
+  | grep -E "^(perforation|Table|fragments|conservation|result|.*CHECK FAILED)"
 # the paper's impact crushing (Sec. 5.2) on the small mesh, to 5 ms: Fig. 13's sieve classes
 gmsh -3 "$here/crushing/crushing.geo" -o crushing_small.msh -v 2 >> gmsh.log 2>&1 || { cat gmsh.log; exit 1; }
 "$lmp" -in "$here/crushing/in.crushing" -var mesh crushing_small.msh -log log.crushing_small \

@@ -100,9 +100,10 @@ fetch_from_debian() { # workdir -> leaves $DEB_ORIG in workdir
   log "apt-get update (private configuration, release $DEB_RELEASE, sources only)"
   apt-get "${opts[@]}" -qq update >&2 || { log "private apt-get update failed"; return 1; }
   log "apt-get source --download-only lammps=$DEB_VERSION"
-  # The .dsc may answer 404 on some mirrors; only the upstream tarball matters and is verified below.
-  (cd "$work" && apt-get "${opts[@]}" -q source --download-only "lammps=$DEB_VERSION" >&2) || true
-  [ -f "$work/$DEB_ORIG" ]
+  # The .dsc may answer 404 on some mirrors; only the upstream tarball matters and is verified below,
+  # so apt's messages are shown only when the tarball did not come.
+  (cd "$work" && apt-get "${opts[@]}" -q source --download-only "lammps=$DEB_VERSION" > "$work/apt-source.log" 2>&1) || true
+  [ -f "$work/$DEB_ORIG" ] || { cat "$work/apt-source.log" >&2; return 1; }
 }
 
 fetch_from_upstream() { # workdir -> leaves upstream.tar.gz in workdir
