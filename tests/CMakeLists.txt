@@ -40,6 +40,7 @@ add_executable(test_core
   core/test_concrete_parameters.cpp
   core/test_damage_crack_band.cpp
   core/test_deformation_history.cpp
+  core/test_energy_guard.cpp
   core/test_erosion.cpp
   core/test_face_coverage.cpp
   core/test_fragments.cpp

@@ -13,7 +13,7 @@ effective plastic strain and its pressure, and bins the elements by their initia
 impact point (0, 0, 0). An element failing with a plastic strain well above 1/kappa_hat = 0.0033
 failed by the plastic term kappa_hat lambda <1 - pi_D p / sigma_0>; one failing with almost no
 plastic strain and p near -T_bar sigma_0 = -4 MPa failed by the tensile term <-p_dot / sigma_0> /
-T_bar (reading note N3). doc/validation.md quotes its output.
+T_bar (reading note N3 of doc/paper_notes.md). doc/validation.md quotes its output.
 """
 import sys
 

@@ -6,6 +6,7 @@ add_library(crushable_core STATIC
   core/concrete_parameters.cpp
   core/deformation_history.cpp
   core/element_material.cpp
+  core/energy_guard.cpp
   core/erosion.cpp
   core/face_coverage.cpp
   core/fragments.cpp
@@ -56,6 +57,7 @@ add_library(crushableplugin MODULE
   crushable_read_mesh.cpp
   fix_crushable_fragments_output.cpp
   fix_crushable_tet.cpp
+  fix_crushable_tet_energy_guard.cpp
   fix_crushable_tet_erosion.cpp
   fix_crushable_tet_particles.cpp
   fix_crushable_vtk.cpp

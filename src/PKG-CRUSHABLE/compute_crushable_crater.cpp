@@ -1,7 +1,8 @@
 /* ----------------------------------------------------------------------
    crushable: compute ID group crushable/crater fix-ID face-group keyword value ...
      damage Dc       face material with D >= Dc counts as crater (default 0.95, the failure threshold
-                     of reading note N8: the paper's "fully or nearly fully damaged")
+                     of reading note N8 of doc/paper_notes.md: the paper's "fully or nearly fully
+                     damaged")
      centre c1 c2    where the impact axis crosses the face, in the face plane's two coordinates
                      (x, y or z, whichever two span the face, in that order; default 0 0)
      cells n         raster cells along the face's longer side (default 400)

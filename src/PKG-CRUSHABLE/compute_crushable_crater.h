@@ -1,6 +1,6 @@
 /* -*- c++ -*- ----------------------------------------------------------
    crushable: compute crushable/crater, the hole and crater diameters on a target face
-   (paper Table 3, reading note N9; doc/compute_crushable_crater.rst).
+   (paper Table 3, reading note N9 of doc/paper_notes.md; doc/compute_crushable_crater.rst).
 ------------------------------------------------------------------------- */
 #ifdef COMPUTE_CLASS
 // clang-format off

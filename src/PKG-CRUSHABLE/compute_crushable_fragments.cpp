@@ -24,8 +24,9 @@
    (column 3) is over the particles and the pieces, each piece one fragment at its centre-of-mass
    speed; the statistical theory stays that of the eroded cloud.
    Global array, one row per bin: 1 lower edge, 2 upper edge, 3 energetic mass fraction (eq. 64 or
-   66), 4 statistical mass fraction (eq. 65 corrected as in N5; by speed: of eq. 52 integrated over
-   all masses), 5 statistical number fraction (by speed: eq. 67; by mass: of n(m) of eq. 42).
+   66), 4 statistical mass fraction (eq. 65 corrected as in reading note N5 of doc/paper_notes.md;
+   by speed: of eq. 52 integrated over all masses), 5 statistical number fraction (by speed:
+   eq. 67; by mass: of n(m) of eq. 42).
 ------------------------------------------------------------------------- */
 
 #include "compute_crushable_fragments.h"

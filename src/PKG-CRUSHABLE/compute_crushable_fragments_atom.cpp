@@ -4,7 +4,7 @@
    Per-atom array, on the particles of the group (zero elsewhere): 1 mean fragment dimension b of
    eq. (32) (m; 0 if the particle never passed D_T), 2 number of fragments m / (rho_0 b^3) (< 1: the
    particle is that part of one fragment spanning several particles), 3 mass of one fragment
-   rho_0 b^3 (kg, N4; not capped at the particle's mass, eq. 32), 4 the fragmentation strain rate of
+   rho_0 b^3 (kg, N4; not capped at the particle's mass, N11), 4 the fragmentation strain rate of
    eq. (32) (1/s), 5 the time t_F at which fragmentation began (s; -1 if not). A particle that never
    fragmented is one fragment of its own mass.
 ------------------------------------------------------------------------- */

@@ -1,6 +1,7 @@
 /* -*- c++ -*- ----------------------------------------------------------
    crushable: compute crushable/fragments/atom, the fragments of each particle by the energetic
-   theory (paper Sec. 3.1, eq. 32, reading note N4; doc/compute_crushable_fragments_atom.rst).
+   theory (paper Sec. 3.1, eq. 32, reading notes N4, N11 of doc/paper_notes.md;
+   doc/compute_crushable_fragments_atom.rst).
 ------------------------------------------------------------------------- */
 #ifdef COMPUTE_CLASS
 // clang-format off

@@ -157,6 +157,23 @@ FixCrushableTet::FixCrushableTet(LAMMPS *lmp, int narg, char **arg) :
       if (visc_quadratic < 0.0 || visc_linear < 0.0)
         error->all(FLERR, iarg + 1, "fix crushable/tet viscosity coefficients must be >= 0");
       iarg += 3;
+    } else if (key == "energy/guard") {
+      if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix crushable/tet energy/guard", error);
+      if (strcmp(arg[iarg + 1], "none") == 0) {
+        guard = crushable::EnergyGuard(0.0);
+        iarg += 2;
+        continue;
+      }
+      if (iarg + 2 >= narg) utils::missing_cmd_args(FLERR, "fix crushable/tet energy/guard", error);
+      const double bound = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(bound > 0.0))
+        error->all(FLERR, iarg + 1, "fix crushable/tet energy/guard bound must be > 0 (or 'none'), got {}", bound);
+      const std::string action = arg[iarg + 2];
+      if (action != "warn" && action != "stop")
+        error->all(FLERR, iarg + 2, "fix crushable/tet energy/guard action must be 'warn' or 'stop', got {}", action);
+      guard = crushable::EnergyGuard(bound);
+      guard_stop = action == "stop";
+      iarg += 3;
     } else if (key == "new_constants") {
       if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix crushable/tet new_constants", error);
       new_constants = utils::logical(FLERR, arg[iarg + 1], false, lmp) != 0;
@@ -164,7 +181,7 @@ FixCrushableTet::FixCrushableTet(LAMMPS *lmp, int narg, char **arg) :
     } else {
       error->all(FLERR, iarg, "Unknown fix crushable/tet keyword '{}'; expected material, "
                               "temperature, dt/safety, viscosity, volumetric, conduction, erosion, "
-                              "erosion/altitude or new_constants", key);
+                              "erosion/altitude, energy/guard or new_constants", key);
     }
   }
   if (bodies.empty()) error->all(FLERR, "fix crushable/tet needs at least one 'material <body> <file>'");
@@ -886,6 +903,7 @@ void FixCrushableTet::write_output(int i, const crushable::PointScalars &s, cons
 void FixCrushableTet::end_of_step()
 {
   convert_eroded();
+  guard_energy(false);
   double dtmin = 0.0;
   const double mine = std::min({dt_stable, dt_conduction, dt_contact, dt_particles});
   MPI_Allreduce(&mine, &dtmin, 1, MPI_DOUBLE, MPI_MIN, world);

@@ -26,6 +26,7 @@ FixStyle(crushable/tet,FixCrushableTet);
 
 #include <Eigen/Core>
 
+#include "core/energy_guard.h"
 #include "core/erosion.h"
 #include "core/material_constants.h"
 
@@ -59,6 +60,7 @@ class FixCrushableTet : public Fix {
   void setup_pre_reverse(int, int) override;
   void pre_reverse(int, int) override;
   void end_of_step() override;
+  void post_run() override;
   void pre_exchange() override;
   void setup_post_neighbor() override;
   void post_neighbor() override;
@@ -172,6 +174,18 @@ class FixCrushableTet : public Fix {
     double density = 0.0;
     crushable::MaterialConstants constants;
   };
+  // the energy guard (fix_crushable_tet_energy_guard.cpp)
+  struct EnergyTerms {
+    double kinetic = 0.0, work = 0.0, removed = 0.0, contact = 0.0;
+    double total() const;
+  };
+  crushable::EnergyGuard guard{0.01};
+  bool guard_stop = false;
+  bool guard_reference_set = false;
+  EnergyTerms guard_reference, guard_last;
+  bigint guard_last_step = 0;
+  EnergyTerms energy_terms();
+  void guard_energy(bool end_of_run);
   std::vector<int> restart_material_map;    // written material index -> this fix's
   bool new_constants = false;               // restart: go on from the state with changed constants
 

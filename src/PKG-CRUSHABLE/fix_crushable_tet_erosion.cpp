@@ -1,5 +1,6 @@
 /* ----------------------------------------------------------------------
-   crushable: fix crushable/tet, erosion of elements into particles (paper Sec. 4.2, note N8).
+   crushable: fix crushable/tet, erosion of elements into particles (paper Sec. 4.2, reading note
+   N8 of doc/paper_notes.md).
 
    An element that reaches its erosion strain or is about to invert (element_loop) becomes a
    meshless particle at the end of the same step: its carrier atom takes the element's mass rho_0 V_0 and the mass-averaged velocity

@@ -1,6 +1,7 @@
 // Clayton's concrete model at one material point, against the paper's own checks and against
 // physics: calibration identities (Sec. 4.1, N3), crush curve and locking (N1, N2, N6), elastic
-// limit, tensile failure, objectivity, and the second law along random histories.
+// limit, tensile failure, objectivity, and the second law along random histories. N1..N11 are the
+// readings of doc/paper_notes.md.
 #include "core/concrete_model.h"
 #include "core/concrete_parameters.h"
 

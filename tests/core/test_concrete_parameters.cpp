@@ -1,5 +1,5 @@
 // potentials/SAC7.crushable against the paper: Table 1 values in SI, and the calibration identities
-// of Sec. 4.1 that tie the parameters together (reading notes N1, N3, N4).
+// of Sec. 4.1 that tie the parameters together (reading notes N1, N3, N4 of doc/paper_notes.md).
 #include "core/concrete_parameters.h"
 #include "core/input_error.h"
 

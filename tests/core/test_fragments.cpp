@@ -1,5 +1,5 @@
 // Fragment statistics (core/fragments.h): the paper's own identities (53)-(57) and the bookkeeping of
-// the energetic theory.
+// the energetic theory (reading notes N4, N5, N11 of doc/paper_notes.md).
 #include "core/fragments.h"
 
 #include "gtest/gtest.h"

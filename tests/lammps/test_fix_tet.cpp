@@ -154,6 +154,56 @@ TEST_F(FixTet, VibratingBlockConservesEnergy)
   EXPECT_LT(equal_variable("c_ke"), 0.99 * e0) << "the block did not deform";
 }
 
+// The energy guard on a case built to break the balance: the vibrating block with a viscous drag
+// on its nodes (fix viscous, whose work is in no tally). It warns when the error passes 1% and at
+// each doubling; 'stop' stops the run; the same block without the drag says nothing.
+TEST_F(FixTet, EnergyGuardWarnsAtTheBoundAndEachDoubling)
+{
+  mesh(kBox);
+  command("fix tet crushable_elements crushable/tet material block " + kSteel + " dt/safety 0.5 viscosity 0 0");
+  command("fix nve crushable_nodes nve");
+  command("variable vy atom 0.5*cos(PI*x/0.02)");
+  command("velocity crushable_nodes set 0 v_vy 0");
+  command("velocity crushable_nodes zero linear");
+  const std::string log = CRUSHABLE_TEST_BINARY_DATA "/guard_np" + std::to_string(nprocs()) + ".log";
+  int me = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  auto thresholds = [&]() {
+    std::vector<std::string> said;
+    std::ifstream in(log);
+    for (std::string line; std::getline(in, line);) {
+      const auto at = line.find("the energy balance error is");
+      if (at == std::string::npos) continue;
+      const auto past = line.find("past ", at) + 5;
+      said.push_back(line.substr(past, line.find(' ', past) - past));
+    }
+    return said;
+  };
+  command("log " + log);
+  command("run 1000 post no");
+  command("log none");
+  if (me == 0) EXPECT_TRUE(thresholds().empty()) << "a warning for a balanced run";
+  command("fix drag crushable_nodes viscous 0.02");
+  command("log " + log);
+  command("run 2000 post no");
+  command("log none");
+  if (me == 0) {
+    const auto said = thresholds();
+    ASSERT_GE(said.size(), 3u);
+    EXPECT_EQ(said[0], "0.01");
+    EXPECT_EQ(said[1], "0.02");
+    EXPECT_EQ(said[2], "0.04");
+  }
+  command("unfix tet");
+  command("fix tet crushable_elements crushable/tet material block " + kSteel +
+          " dt/safety 0.5 viscosity 0 0 energy/guard 0.01 stop");
+  expect_error("run 2000 post no", "the energy balance error is -?[0-9.e-]+, past 0.01 .*\\(energy/guard 0.01 stop\\)");
+  expect_error("fix bad crushable_elements crushable/tet material block " + kSteel + " energy/guard 0 warn",
+               "energy/guard bound must be > 0");
+  expect_error("fix bad crushable_elements crushable/tet material block " + kSteel + " energy/guard 0.01 shout",
+               "energy/guard action must be 'warn' or 'stop'");
+}
+
 TEST_F(FixTet, NormalisedThermoKeepsTheRelativeBalanceError)
 {
   // with thermo_modify norm yes the energies are printed per atom, the relative balance error as it is

@@ -1,5 +1,5 @@
 // Clayton's crushable-solid model: the constitutive update of Table 2. See concrete_model.h and
-// doc/concrete.md; equation numbers are the paper's, N1..N9 the reading notes.
+// doc/concrete.md; equation numbers are the paper's, N1..N11 the readings of doc/paper_notes.md.
 #include "concrete_model.h"
 
 #include <algorithm>
@@ -47,7 +47,7 @@ Mat3 spin_rotation(const Mat3 &W, double dt)
 
 // Pressure (18) of the porous material, Cauchy pressure of a volumetric F^E (see concrete_pressure),
 // from c = (J^E)^(1/3).
-// N10 (doc/concrete.md): the fully dense part is K1 x + K2 x^2 + K3 x^3 in the compression
+// N10 (doc/paper_notes.md): the fully dense part is K1 x + K2 x^2 + K3 x^3 in the compression
 // x = -theta_E; as printed, -(K1 theta + K2 theta^2 + K3 theta^3), its K2 term changes sign and the
 // curve leaves the Hugoniot fit (59) by 42% at 7.6 GPa instead of agreeing within 1.5% to 20 GPa.
 double dense_pressure(const ConcreteParameters &m, double x)
@@ -122,7 +122,7 @@ Volumetric volumetric_response(const ConcreteParameters &m, double JE, double c,
 // solve p(J^E(phi), phi) = p_crush(phi) for phi in [phi_old, phi_L], where compaction moves volume
 // from F^E into F^D: J^E(phi) = JE_trial (1 + phi) / (1 + phi_old), from (3) with F fixed.
 // The porous curve (18) is used up to and including phi_L: the cubic of (59) takes over only once
-// the material has locked (N6); the two differ by 0.2% there (doc/concrete.md).
+// the material has locked (N6); the two differ by 0.2% there (N10, doc/paper_notes.md).
 // Solved in u = ((1 + phi) / (1 + phi_old))^(1/3), the factor by which compaction scales F^E: then
 // (J^E)^(1/3) = c_trial u needs no cube root in the loop (the Newton steps' cube roots were most of
 // those of a crushing step). `trial` is the response at phi_old, which the caller has (its pressure

@@ -1,7 +1,8 @@
 // Clayton's crushable-solid model for concrete: the constitutive update of the paper's Table 2.
 //
 // (velocity gradient L, time step dt, start state) -> (Cauchy stress, end state, energies).
-// Equation numbers are the paper's; N1..N9 are the checked readings in the project's reading notes.
+// Equation numbers are the paper's; N1..N11 are the project's readings of the paper's ambiguous
+// places, with their evidence, in doc/paper_notes.md.
 // Documented choices where the paper is silent are marked CHOICE and collected in doc/concrete.md.
 #pragma once
 

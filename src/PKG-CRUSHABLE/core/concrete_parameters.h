@@ -1,5 +1,5 @@
-// Parameters of Clayton's crushable-solid concrete model (paper Table 1, with reading note N1),
-// as read from a material file of model "clayton_concrete". All values in SI.
+// Parameters of Clayton's crushable-solid concrete model (paper Table 1, with reading note N1 of
+// doc/paper_notes.md), as read from a material file of model "clayton_concrete". All values in SI.
 #pragma once
 
 #include "parameter_file.h"

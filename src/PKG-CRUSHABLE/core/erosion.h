@@ -1,5 +1,6 @@
-// Erosion of an element into a meshless particle (paper Sec. 4.2, reading note N8): the criterion
-// and the conservative hand-over of mass and momentum. No LAMMPS here.
+// Erosion of an element into a meshless particle (paper Sec. 4.2, reading note N8 of
+// doc/paper_notes.md): the criterion and the conservative hand-over of mass and momentum. No
+// LAMMPS here.
 #pragma once
 
 #include "tensor.h"

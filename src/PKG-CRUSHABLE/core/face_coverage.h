@@ -1,10 +1,11 @@
-// Hole and crater of a target face (paper Sec. 5.1, Table 3, reading note N9), measured as a
-// reader of Fig. 8 would: look at the face along its normal and see where material is gone (the
-// hole) and where what is left is fully or nearly fully damaged (the crater, D ~ 1). The face's
-// triangles, projected on the face plane, are rasterised onto a grid of cells; each cell takes the
-// strongest cover of the triangles that contain its centre. The hole is the connected open region
-// around the impact axis, the crater the connected open-or-damaged region around it; each is
-// reported as the diameter of the circle of equal area. No LAMMPS here.
+// Hole and crater of a target face (paper Sec. 5.1, Table 3, reading note N9 of
+// doc/paper_notes.md), measured as a reader of Fig. 8 would: look at the face along its normal and
+// see where material is gone (the hole) and where what is left is fully or nearly fully damaged
+// (the crater, D ~ 1). The face's triangles, projected on the face plane, are rasterised onto a
+// grid of cells; each cell takes the strongest cover of the triangles that contain its centre. The
+// hole is the connected open region around the impact axis, the crater the connected
+// open-or-damaged region around it; each is reported as the diameter of the circle of equal area.
+// No LAMMPS here.
 #pragma once
 
 #include <vector>

@@ -1,7 +1,7 @@
-// Fragment statistics of the debris cloud (paper Secs. 3.1, 3.2, 5.1; reading notes N4, N5): the
-// energetic theory's fragments per particle and its mass-weighted distributions (eqs. 32, 64, 66),
-// and the statistical theory's distributions from entropy maximisation (eqs. 52, 57, 65, 67).
-// No LAMMPS here.
+// Fragment statistics of the debris cloud (paper Secs. 3.1, 3.2, 5.1; reading notes N4, N5, N11 of
+// doc/paper_notes.md): the energetic theory's fragments per particle and its mass-weighted
+// distributions (eqs. 32, 64, 66), and the statistical theory's distributions from entropy
+// maximisation (eqs. 52, 57, 65, 67). No LAMMPS here.
 #pragma once
 
 #include <vector>
@@ -20,8 +20,8 @@ struct CloudParticle {
   double mirror = 1.0;
 };
 
-// Energetic theory (Sec. 3.1, N4): a particle's fragments have mass rho_0 b^3 of eq. (32), uncapped:
-// a particle lighter than that is a part m / (rho_0 b^3) < 1 of one fragment spanning several
+// Energetic theory (Sec. 3.1, N4): a particle's fragments have mass rho_0 b^3 of eq. (32), uncapped
+// (N11): a particle lighter than that is a part m / (rho_0 b^3) < 1 of one fragment spanning several
 // particles (a cap at m would tie the distribution to the mesh). A particle that never fragmented
 // (b = 0) is one fragment of its own mass (times mirror: the modelled part then holds 1/mirror of it).
 double fragment_mass(const CloudParticle &p);
