@@ -26,7 +26,7 @@ gmsh -3 "$here/perforation/perforation.geo" -o perforation_small.msh -v 2 >> gms
 # the paper's impact crushing (Sec. 5.2) on the small mesh, to 5 ms: Fig. 13's sieve classes
 gmsh -3 "$here/crushing/crushing.geo" -o crushing_small.msh -v 2 >> gmsh.log 2>&1 || { cat gmsh.log; exit 1; }
 "$lmp" -in "$here/crushing/in.crushing" -var mesh crushing_small.msh -log log.crushing_small \
-  | grep -E "^(crushing|whole|conservation|Fig|.*CHECK FAILED)"
+  | grep -E "^(crushing|whole|conservation|Fig|result|.*CHECK FAILED)"
 # Johnson and Cook's (1983) Taylor test of 4340 steel at 208 m/s: final length and impact-face diameter
 gmsh -3 "$here/taylor_bar/taylor_bar.geo" -o taylor_bar.msh -v 2 >> gmsh.log 2>&1 || { cat gmsh.log; exit 1; }
 "$lmp" -in "$here/taylor_bar/in.taylor_bar" -var mesh taylor_bar.msh -log log.taylor_bar | grep -E "^(taylor|.*CHECK FAILED)"

@@ -231,3 +231,6 @@ set_tests_properties(damage_law_figures PROPERTIES
 # ---- fuzzing of the two readers (libFuzzer, ASan, UBSan), 15 s each; scripts/fuzz.sh N for longer ----
 add_test(NAME fuzz_readers COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh 15)
 set_tests_properties(fuzz_readers PROPERTIES TIMEOUT 600 ENVIRONMENT "CRUSHABLE_FUZZ_DIR=${CMAKE_BINARY_DIR}/fuzz")
+
+# every keyword a style's parser accepts is on its doc page, and the page names none it does not
+add_test(NAME doc_keywords COMMAND ${CRUSHABLE_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check_doc_keywords.py ${PROJECT_SOURCE_DIR})
