@@ -34,6 +34,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -956,9 +957,10 @@ double FixCrushableTet::contact_energy_total()
 // materials is refused (restart()) instead of reading the old state as theirs ----
 
 namespace {
-// marks the material records after the energies (files without it predate them)
+// first value of the global record: files without it (their first value is an energy) predate the
+// material records, and are read as energies and the particle count alone (all in the buffer)
 constexpr double kMaterialRecordsTag = -7.20261220e77;
-constexpr int kRestartDoubles = 3;    // the particle count, the tag, the number of records
+constexpr int kRecordHeader = 2;    // the tag, the number of material records
 }    // namespace
 
 void FixCrushableTet::write_restart(FILE *fp)
@@ -970,29 +972,42 @@ void FixCrushableTet::write_restart(FILE *fp)
   for (const auto &b : bodies)
     records += fmt::format("{}\n{}\n{}\n{:.17g}\n{}\n", b.body, b.group, b.file, b.material->reference_density(),
                            b.material->constants().serialise());
-  const double header[kRestartDoubles] = {static_cast<double>(nparticles), kMaterialRecordsTag,
-                                          static_cast<double>(bodies.size())};
-  int size = (NENERGY + kRestartDoubles) * sizeof(double) + static_cast<int>(records.size()) + 1;
+  const double header[kRecordHeader] = {kMaterialRecordsTag, static_cast<double>(bodies.size())};
+  const double count = static_cast<double>(nparticles);
+  int size = (kRecordHeader + NENERGY + 1) * sizeof(double) + static_cast<int>(records.size()) + 1;
   fwrite(&size, sizeof(int), 1, fp);
+  fwrite(header, sizeof(double), kRecordHeader, fp);
   fwrite(total, sizeof(double), NENERGY, fp);
-  fwrite(header, sizeof(double), kRestartDoubles, fp);
+  fwrite(&count, sizeof(double), 1, fp);
   fwrite(records.c_str(), 1, records.size() + 1, fp);
 }
 
 void FixCrushableTet::restart(char *buf)
 {
   const auto *values = reinterpret_cast<const double *>(buf);
-  for (int k = 0; k < NENERGY; ++k) energy[k] = comm->me == 0 ? values[k] : 0.0;
-  nparticles = static_cast<bigint>(values[NENERGY]);
-  if (values[NENERGY + 1] != kMaterialRecordsTag) {
+  const bool records = values[0] == kMaterialRecordsTag;
+  const double *tallies = records ? values + kRecordHeader : values;
+  for (int k = 0; k < NENERGY; ++k) energy[k] = comm->me == 0 ? tallies[k] : 0.0;
+  nparticles = static_cast<bigint>(tallies[NENERGY]);
+  if (!records) {
     if (comm->me == 0)
       error->warning(FLERR, "fix crushable/tet: this restart file predates the material records; the "
                             "materials cannot be checked against those it was written with");
     return;
   }
-  const int nrecords = static_cast<int>(values[NENERGY + 2]);
-  std::string text(buf + (NENERGY + kRestartDoubles) * sizeof(double));
+  const int nrecords = static_cast<int>(values[1]);
+  std::string text(buf + (kRecordHeader + NENERGY + 1) * sizeof(double));
   std::vector<RestartMaterial> written;
+  try {
+    read_material_records(text, nrecords, written);
+  } catch (const std::exception &e) {    // InputError, std::stoi/stod on a damaged file
+    error->all(FLERR, "fix crushable/tet: the restart file's material records are damaged ({})", e.what());
+  }
+  check_restart_materials(written);
+}
+
+void FixCrushableTet::read_material_records(std::string text, int nrecords, std::vector<RestartMaterial> &written)
+{
   for (int r = 0; r < nrecords; ++r) {
     RestartMaterial m;
     auto next_line = [&text]() {
@@ -1010,7 +1025,6 @@ void FixCrushableTet::restart(char *buf)
     text.erase(0, end == std::string::npos ? text.size() : end + 2);
     written.push_back(m);
   }
-  check_restart_materials(written);
 }
 
 // The materials of this fix against those the restart file was written with, body by body; the

@@ -251,6 +251,7 @@ class FixCrushableTet : public Fix {
   std::string body_name(int body);
   std::string mesh_body_list();
   void find_body_names();
+  void read_material_records(std::string text, int nrecords, std::vector<RestartMaterial> &written);
   void check_restart_materials(const std::vector<RestartMaterial> &written);
   void initialise_states();
   void lumped_masses(bool during_run);
