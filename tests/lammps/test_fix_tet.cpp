@@ -50,15 +50,26 @@ class FixTet : public CrushableLammpsTest {
     return text.str();
   }
 
-  void mesh(const std::string &file)
+  void mesh(const std::string &file, const std::string &cutoff = "0.012")
   {
     command("units si");
     command("atom_style sphere");
     command("atom_modify map array");
     command("boundary s s s");
     command("newton on");
-    command("comm_modify vel yes cutoff 0.012");
+    command("comm_modify vel yes cutoff " + cutoff);
     command("crushable/read_mesh " + file);
+  }
+
+  // the free elastic steel block with the velocity field of a bending-like mode, no viscosity
+  void vibrating_block()
+  {
+    mesh(kBox);
+    command("fix tet crushable_elements crushable/tet material block " + kSteel + " dt/safety 0.5 viscosity 0 0");
+    command("fix nve crushable_nodes nve");
+    command("variable vy atom 0.5*cos(PI*x/0.02)");
+    command("velocity crushable_nodes set 0 v_vy 0");
+    command("velocity crushable_nodes zero linear");
   }
 };
 
@@ -129,12 +140,7 @@ TEST_F(FixTet, VibratingBlockConservesEnergy)
 {
   // free elastic block, initial velocity field of a bending-like mode: kinetic + internal work stays
   // constant within 0.5% over many periods
-  mesh(kBox);
-  command("fix tet crushable_elements crushable/tet material block " + kSteel + " dt/safety 0.5 viscosity 0 0");
-  command("fix nve crushable_nodes nve");
-  command("variable vy atom 0.5*cos(PI*x/0.02)");
-  command("velocity crushable_nodes set 0 v_vy 0");
-  command("velocity crushable_nodes zero linear");
+  vibrating_block();
   command("compute ke crushable_nodes ke");
   command("variable etot equal c_ke+f_tet[1]");
   command("compute balance crushable_nodes crushable/energy tet");
@@ -159,12 +165,7 @@ TEST_F(FixTet, VibratingBlockConservesEnergy)
 // each doubling; 'stop' stops the run; the same block without the drag says nothing.
 TEST_F(FixTet, EnergyGuardWarnsAtTheBoundAndEachDoubling)
 {
-  mesh(kBox);
-  command("fix tet crushable_elements crushable/tet material block " + kSteel + " dt/safety 0.5 viscosity 0 0");
-  command("fix nve crushable_nodes nve");
-  command("variable vy atom 0.5*cos(PI*x/0.02)");
-  command("velocity crushable_nodes set 0 v_vy 0");
-  command("velocity crushable_nodes zero linear");
+  vibrating_block();
   const std::string log = CRUSHABLE_TEST_BINARY_DATA "/guard_np" + std::to_string(nprocs()) + ".log";
   int me = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
@@ -490,13 +491,7 @@ TEST_F(FixTet, ParaViewFramesByTimeOfOneBody)
   // the plate of the two-body mesh only, into a folder the fix creates, a frame whenever the time
   // passes a multiple of 25 ns (steps of 10 ns: steps 3, 5, 8, 10, 13), one at the start and one at
   // the end of each run unless that step has one (the frame at step 14 comes from 'final')
-  command("units si");
-  command("atom_style sphere");
-  command("atom_modify map array");
-  command("boundary s s s");
-  command("newton on");
-  command("comm_modify vel yes cutoff 3.0");
-  command("crushable/read_mesh " CRUSHABLE_TEST_DATA "/two_bodies.msh");
+  mesh(CRUSHABLE_TEST_DATA "/two_bodies.msh", "3.0");
   command("fix tet crushable_elements crushable/tet material plate " + kSAC7 + " material ball " + kSteel);
   command("fix nve crushable_nodes nve");
   command("velocity plate set 0 0 1.0");
