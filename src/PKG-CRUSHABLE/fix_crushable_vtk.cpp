@@ -5,7 +5,7 @@
    end of each run, writes prefix_STEP.vtu, the group's nodes and the elements whose four nodes are
    in the group, with the node velocities and the element fields of fix crushable/tet tet-fix-ID,
    and rewrites prefix.pvd, the time series ParaView opens. The data of all ranks is gathered on
-   rank 0, which writes (raw binary by default, as ParaView's own writers do).
+   rank 0, which writes (zlib-compressed binary by default, as ParaView's own writers do).
 ------------------------------------------------------------------------- */
 
 #include "fix_crushable_vtk.h"
