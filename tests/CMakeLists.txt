@@ -166,7 +166,8 @@ crushable_example(crushing_crack_band crushing/crushing.geo crushing/in.crushing
   "crushing ci at [0-9]+ us: .*sphere at [-0-9.]+ m/s.*Fig. 13 mass 2.0e-02 - 1.3e\\+00 kg: [0-9.]+"
   -var t_end 1000 -var tag ci -var concrete SAC7_crack_band.crushable)
 # damage paper gives the small perforation's reference row to its printed digits (one rank, 150 us;
-# log.reference.perforation_small.np1): the second law changed nothing of the paper's
+# log.reference.perforation_small.np1): the second law changed nothing of the paper's; and the
+# verdict lines say so
 add_test(NAME example_perforation_paper_reference_row
          COMMAND ${CMAKE_BINARY_DIR}/bin/lmp -in ${EXAMPLES}/perforation/in.perforation -var mesh perforation_run.msh
                  -var tag reference -log none -echo none
@@ -174,7 +175,7 @@ add_test(NAME example_perforation_paper_reference_row
 set_tests_properties(example_perforation_paper_reference_row PROPERTIES
   FIXTURES_REQUIRED mesh_perforation
   ENVIRONMENT "OMP_NUM_THREADS=1"
-  PASS_REGULAR_EXPRESSION "Table 3: V_R 625\\.8 m/s \\| hole 42\\.7 mm \\| crater 111\\.1 mm \\| M_L 0\\.6368 kg \\| M 0\\.0412 kg"
+  PASS_REGULAR_EXPRESSION "Table 3: V_R 625\\.8 m/s \\| hole 42\\.7 mm \\| crater 111\\.1 mm \\| M_L 0\\.6368 kg \\| M 0\\.0412 kg.*result V_R: 625\\.8 m/s \\| experiment 854 \\| -26\\.7% \\| as known for the small mesh with damage paper.*result M_L: 0\\.6368 kg .* as known for the small mesh with damage paper"
   FAIL_REGULAR_EXPRESSION "CHECK FAILED|ERROR")
 
 # Taylor test of 4340 steel at 208 m/s (Johnson and Cook 1983) on the 0.5 mm mesh: final length within
