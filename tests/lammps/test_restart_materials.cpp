@@ -73,6 +73,15 @@ class RestartMaterials : public CrushableLammpsTest {
     command("comm_modify vel yes cutoff 3.0");
   }
 
+  // After read_back: the fix with `materials` (and keywords), 50 steps; returns the probe.
+  double continue_with(const std::string &materials)
+  {
+    command("fix tet crushable_elements crushable/tet " + materials + " dt/safety 0.5");
+    command("fix nve crushable_nodes nve");
+    command("run 50 post no");
+    return probe();
+  }
+
   // work of the stresses (both materials), the ball's motion and one plate node's position
   double probe() { return equal_variable("f_tet[1]+vcm(ball,z)+x[7]"); }
 };
@@ -97,11 +106,8 @@ TEST_F(RestartMaterials, MaterialKeywordsInAnotherOrderEndWhereTheStraightRunEnd
   const std::string restart = restart_file("order");
   const double straight = write_and_continue("material plate " + kSAC7 + " material ball " + kSteel, restart);
   read_back(restart);
-  command("fix tet crushable_elements crushable/tet material ball " + kSteel + " material plate " + kSAC7 +
-          " dt/safety 0.5");
-  command("fix nve crushable_nodes nve");
-  command("run 50 post no");
-  EXPECT_NEAR(probe(), straight, 1e-9 * std::fabs(straight));
+  EXPECT_NEAR(continue_with("material ball " + kSteel + " material plate " + kSAC7), straight,
+              1e-9 * std::fabs(straight));
 }
 
 TEST_F(RestartMaterials, BodiesGivenEachOthersMaterialAreRefused)
@@ -126,11 +132,8 @@ TEST_F(RestartMaterials, OtherConstantsAreRefusedUnlessNewConstantsIsAsked)
                "'new_constants yes'");
   // asked for, the run goes on from the written state; this plate stays elastic (the probe is the
   // straight run's) while the constant is in the new material
-  command("fix tet crushable_elements crushable/tet material plate " + weaker + " material ball " + kSteel +
-          " dt/safety 0.5 new_constants yes");
-  command("fix nve crushable_nodes nve");
-  command("run 50 post no");
-  EXPECT_NEAR(probe(), straight, 1e-9 * std::fabs(straight));
+  EXPECT_NEAR(continue_with("material plate " + weaker + " material ball " + kSteel + " new_constants yes"),
+              straight, 1e-9 * std::fabs(straight));
 }
 
 TEST_F(RestartMaterials, AnotherReferenceDensityIsRefusedEvenWithNewConstants)
