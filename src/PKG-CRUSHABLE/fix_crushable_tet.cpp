@@ -52,6 +52,8 @@ constexpr double kSliverFactor = 0.1;
 // flattened or been crushed without inverting: it would shrink every later step towards zero (the
 // run crawls on forever instead of failing), so the run stops and names it
 constexpr double kCollapseFactor = 1.0e-3;
+// volumetric nodal: default share of the nodal average in the elements' dilatation and pressure
+constexpr double kNodalBlend = 1.0;
 // how many elements ahead the element loop prefetches the nodes' data (prefetch_nodes)
 constexpr int kPrefetchAhead = 8;
 
@@ -79,7 +81,7 @@ std::array<Vec3d, 4> mid_step(const std::array<Vec3d, 4> &X, const std::array<Ve
 FixCrushableTet::FixCrushableTet(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), nstate(1), state(nullptr), peratom(nullptr), theta0(294.0), safety(0.0),
     visc_quadratic(1.5), visc_linear(0.06), nodes_index(-1), body_index(-1), volume_index(-1),
-    dt_stable(0.0), comm_pass(CommPass::Mass), nodal_dilatation(false), conduction(false),
+    dt_stable(0.0), comm_pass(CommPass::Mass), nodal_dilatation(false), nodal_blend(kNodalBlend), conduction(false),
     faces_index(-1), dt_conduction(std::numeric_limits<double>::infinity()),
     orphans_pending(false), nparticles(0),
     dt_contact(std::numeric_limits<double>::infinity()),
@@ -134,6 +136,13 @@ FixCrushableTet::FixCrushableTet(LAMMPS *lmp, int narg, char **arg) :
       else if (mode == "element") nodal_dilatation = false;
       else error->all(FLERR, iarg + 1, "fix crushable/tet volumetric must be 'element' or 'nodal', got {}", mode);
       iarg += 2;
+      // optional share beta of the nodal average (the rest is the element's own)
+      if (nodal_dilatation && iarg < narg && utils::is_double(arg[iarg])) {
+        nodal_blend = utils::numeric(FLERR, arg[iarg], false, lmp);
+        if (!(nodal_blend >= 0.0 && nodal_blend <= 1.0))
+          error->all(FLERR, iarg, "fix crushable/tet volumetric nodal share must be in [0, 1], got {}", nodal_blend);
+        ++iarg;
+      }
     } else if (key == "erosion") {
       if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix crushable/tet erosion", error);
       double strain = 0.0;
@@ -142,7 +151,13 @@ FixCrushableTet::FixCrushableTet(LAMMPS *lmp, int narg, char **arg) :
         if (!(strain > 0.0))
           error->all(FLERR, iarg + 1, "fix crushable/tet erosion strain must be > 0 or 'none', got {}", strain);
       }
+      const bool failed = erosion_criterion.failed;
       erosion_criterion = crushable::ErosionCriterion(strain, erosion_criterion.altitude);
+      erosion_criterion.failed = failed;
+      iarg += 2;
+    } else if (key == "erosion/failed") {
+      if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix crushable/tet erosion/failed", error);
+      erosion_criterion.failed = utils::logical(FLERR, arg[iarg + 1], false, lmp) != 0;
       iarg += 2;
     } else if (key == "erosion/altitude") {
       if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix crushable/tet erosion/altitude", error);
@@ -182,7 +197,7 @@ FixCrushableTet::FixCrushableTet(LAMMPS *lmp, int narg, char **arg) :
     } else {
       error->all(FLERR, iarg, "Unknown fix crushable/tet keyword '{}'; expected material, "
                               "temperature, dt/safety, viscosity, volumetric, conduction, erosion, "
-                              "erosion/altitude, energy/guard or new_constants", key);
+                              "erosion/altitude, erosion/failed, energy/guard or new_constants", key);
     }
   }
   if (bodies.empty()) error->all(FLERR, "fix crushable/tet needs at least one 'material <body> <file>'");
@@ -724,7 +739,7 @@ void FixCrushableTet::average_dilatation()
   const double dt = update->dt;
   const int nall = atom->nlocal + atom->nghost;
   nodal_weight.assign(nall, 0.0);
-  nodal_rate.assign(nall, 0.0);
+  nodal_mean.assign(nall, 0.0);
   for (int i = 0; i < atom->nlocal; ++i) {
     int j[4];
     if (!element_nodes(i, j)) continue;
@@ -735,25 +750,26 @@ void FixCrushableTet::average_dilatation()
     const double trL = crushable::tet_velocity_gradient(gm, V).trace();
     for (int k = 0; k < 4; ++k) {
       nodal_weight[j[k]] += 0.25 * gm.volume;
-      nodal_rate[j[k]] += 0.25 * gm.volume * trL;
+      nodal_mean[j[k]] += 0.25 * gm.volume * trL;
     }
   }
   stop_if_failed();
   sum_over_nodes();
   for (int i = 0; i < nall; ++i)
-    if (nodal_weight[i] > 0.0) nodal_rate[i] /= nodal_weight[i];
+    if (nodal_weight[i] > 0.0) nodal_mean[i] /= nodal_weight[i];
 }
 
 // One pass over the local elements. advance: update the material over the step and add the
 // internal forces; otherwise only the forces of the stored stresses (setup, no state change).
 void FixCrushableTet::element_loop(bool advance)
 {
-  double **x = atom->x, **v = atom->v, **f = atom->f;
+  double **x = atom->x, **v = atom->v;
   const double dt = update->dt;
   const double t_start = update->atime + (update->ntimestep - update->atimestep - (advance ? 1 : 0)) * dt;
   const crushable::BulkViscosity bv{visc_quadratic, visc_linear};
   dt_stable = std::numeric_limits<double>::infinity();
   eroded.clear();
+  pending_forces.clear();
   const bool erosion = advance && erosion_criterion.strain > 0.0;
   refresh_node_index();
   for (int i = 0; i < atom->nlocal; ++i) {
@@ -781,7 +797,7 @@ void FixCrushableTet::element_loop(bool advance)
       continue;
     }
     Mat3 sigma, L = Mat3::Zero();
-    double c, q = 0.0;
+    double c, q = 0.0, own_trace = 0.0;
     if (advance) {
       const crushable::TetGeometry gm = crushable::tet_geometry(mid_step(X, V, dt));
       if (!std::isfinite(gm.volume)) {
@@ -798,9 +814,10 @@ void FixCrushableTet::element_loop(bool advance)
         continue;
       }
       L = crushable::tet_velocity_gradient(gm, V);
+      own_trace = L.trace();
       if (nodal_dilatation) {
-        const double trbar = 0.25 * (nodal_rate[j[0]] + nodal_rate[j[1]] + nodal_rate[j[2]] + nodal_rate[j[3]]);
-        L += (trbar - L.trace()) / 3.0 * Mat3::Identity();
+        const double trbar = 0.25 * (nodal_mean[j[0]] + nodal_mean[j[1]] + nodal_mean[j[2]] + nodal_mean[j[3]]);
+        L += nodal_blend * (trbar - own_trace) / 3.0 * Mat3::Identity();
       }
       const Mat3 sigma_old = mat.stress(st);
       // X: the crack-band width of softening laws is the element's spread across the crack
@@ -814,12 +831,14 @@ void FixCrushableTet::element_loop(bool advance)
       sigma = r.sigma;
       c = r.sound_speed;
       const double rho = mat.reference_density() * atom->dvector[volume_index][i] / gm.volume;
-      q = crushable::bulk_viscosity_pressure(bv, rho, gm.min_altitude, c, L.trace());
+      // the bulk viscosity acts on the element's own dilatation (with volumetric nodal too: it then
+      // damps the elements' checkerboard modes, which the averaged pressure does not see)
+      q = crushable::bulk_viscosity_pressure(bv, rho, gm.min_altitude, c, own_trace);
       const Mat3 D = crushable::sym(L);
       // stress work by the trapezoidal rule: exact for a linear elastic step, so that kinetic
       // energy + work is conserved by an elastic body up to the O(dt^2) of the time integration
-      energy[WORK] += dt * gm.volume * crushable::ddot(0.5 * (sigma_old + sigma) - q * Mat3::Identity(), D);
-      energy[VISCOUS] -= dt * gm.volume * q * L.trace();
+      energy[WORK] += dt * gm.volume * (crushable::ddot(0.5 * (sigma_old + sigma), D) - q * own_trace);
+      energy[VISCOUS] -= dt * gm.volume * q * own_trace;
       energy[PLASTIC] += gm.volume * r.plastic_work;
       energy[DAMAGE_HEAT] += gm.volume * r.damage_heat;
       energy[FRACTURE] += gm.volume * r.fracture_energy;
@@ -828,23 +847,29 @@ void FixCrushableTet::element_loop(bool advance)
       // the end of the step (end_of_step)
       if (erosion) {
         accumulate_erosion_strain(i, r.equivalent_rate * dt);
-        if (erodes(i, g, atom->dvector[volume_index][i])) eroded.push_back(i);
+        // a failed metal element keeps no shear strength and would flatten: it goes on as a
+        // particle (Johnson-Cook's element deletion at D = 1, but keeping mass and momentum)
+        if (erodes(i, g, atom->dvector[volume_index][i]) ||
+            (erosion_criterion.failed && mat.scalars(st).failed != 0.0))
+          eroded.push_back(i);
       }
     } else {
       sigma = mat.stress(st);
       c = mat.sound_speed(st);
     }
-    const auto fe = crushable::tet_internal_forces(g, sigma - q * Mat3::Identity());
-    for (int k = 0; k < 4; ++k) Eigen::Map<Vec3d>(f[0] + 3 * j[k]) += fe[k];    // rows as in gather
-    const double dt_element = crushable::tet_stable_time_step(bv, g.min_altitude, c, L.trace());
+    if (nodal_dilatation)    // the pressure waits for its nodal average (add_nodal_pressure_forces)
+      pending_forces.push_back({i, {j[0], j[1], j[2], j[3]}, sigma - q * Mat3::Identity(), -sigma.trace() / 3.0, g.volume});
+    else
+      add_element_forces(g, j, sigma - q * Mat3::Identity());
+    const double dt_element = crushable::tet_stable_time_step(bv, g.min_altitude, c, own_trace);
     dt_stable = std::min(dt_stable, dt_element);
     // (an element that becomes a particle at the end of this step is exempt)
     if (advance && dt_element < kCollapseFactor * dt_reference && (eroded.empty() || eroded.back() != i))
       fail(fmt::format("fix crushable/tet: at step {} element {} at ({:.4g}, {:.4g}, {:.4g}) m needs a time step "
                        "of {:.3e} s, {:.0f} times below the run's first {:.3e} s (smallest altitude {:.3e} m, wave "
                        "speed {:.0f} m/s): it has flattened or been crushed, and the run would crawl; let such "
-                       "elements erode (keywords erosion and erosion/altitude; 'erosion none' keeps them) or "
-                       "refine the mesh there",
+                       "elements erode (keywords erosion and erosion/altitude, and erosion/failed yes for failed "
+                       "metal; 'erosion none' keeps them) or refine the mesh there",
                        update->ntimestep, atom->tag[i], 0.25 * (X[0][0] + X[1][0] + X[2][0] + X[3][0]),
                        0.25 * (X[0][1] + X[1][1] + X[2][1] + X[3][1]), 0.25 * (X[0][2] + X[1][2] + X[2][2] + X[3][2]),
                        dt_element, dt_reference / dt_element, dt_reference, g.min_altitude, c));
@@ -867,6 +892,47 @@ void FixCrushableTet::element_loop(bool advance)
     write_output(i, mat.scalars(st), sigma, g.volume);
   }
   stop_if_failed();
+  if (nodal_dilatation) add_nodal_pressure_forces();
+}
+
+// Internal forces of an element's stress on its four nodes j (rows as in gather).
+void FixCrushableTet::add_element_forces(const crushable::TetGeometry &g, const int *j, const Mat3 &stress)
+{
+  const auto fe = crushable::tet_internal_forces(g, stress);
+  for (int k = 0; k < 4; ++k) Eigen::Map<Vec3d>(atom->f[0] + 3 * j[k]) += fe[k];
+}
+
+// volumetric nodal, the forces' half: each element's forces take, in place of its own pressure p_e,
+//   p~_e = beta mean over its 4 nodes of p_a + (1 - beta) p_e,  p_a = sum_e (V_e / 4) p_e / sum_e V_e / 4,
+// the transpose of the averaging that gave the material its tr L (average_dilatation). Then the
+// power of the forces, sum_e V_e p~_e tr L_e = sum_a p_a W_a tr_a (beta part), equals the work the
+// material was given, sum_e V_e p_e tr~_e: the averaged pressure is energy-conjugate.
+void FixCrushableTet::add_nodal_pressure_forces()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  nodal_weight.assign(nall, 0.0);
+  nodal_mean.assign(nall, 0.0);
+  for (const PendingForce &e : pending_forces)
+    for (const int a : e.nodes) {
+      nodal_weight[a] += 0.25 * e.volume;
+      nodal_mean[a] += 0.25 * e.volume * e.pressure;
+    }
+  sum_over_nodes();
+  for (int a = 0; a < nall; ++a)
+    if (nodal_weight[a] > 0.0) nodal_mean[a] /= nodal_weight[a];
+  for (const PendingForce &e : pending_forces) {
+    const int *j = e.nodes;
+    const double p_nodal = 0.25 * (nodal_mean[j[0]] + nodal_mean[j[1]] + nodal_mean[j[2]] + nodal_mean[j[3]]);
+    const double p_used = nodal_blend * p_nodal + (1.0 - nodal_blend) * e.pressure;
+    std::array<Vec3d, 4> X, V;
+    gather(atom->x, atom->v, j, X, V);
+    add_element_forces(crushable::tet_geometry(X), j, e.stress + (e.pressure - p_used) * Mat3::Identity());
+    // the output columns give the stress the element acts with (pressure and normal stresses)
+    double *o = peratom[e.element];
+    o[0] += p_used - e.pressure;
+    for (int d = 8; d < 11; ++d) o[d] += e.pressure - p_used;
+  }
+  pending_forces.clear();
 }
 
 // Asks the cache for the positions, velocities and forces of the nodes of an element a few ahead
@@ -1158,7 +1224,7 @@ int FixCrushableTet::pack_reverse_comm(int n, int first, double *buf)
       buf[m++] = exposed[k];
     } else {
       buf[m++] = nodal_weight[k];
-      buf[m++] = nodal_rate[k];
+      buf[m++] = nodal_mean[k];
     }
   }
   return m;
@@ -1174,7 +1240,7 @@ void FixCrushableTet::unpack_reverse_comm(int n, int *list, double *buf)
       exposed[list[k]] += buf[m++];
     } else {
       nodal_weight[list[k]] += buf[m++];
-      nodal_rate[list[k]] += buf[m++];
+      nodal_mean[list[k]] += buf[m++];
     }
   }
 }
@@ -1197,7 +1263,7 @@ int FixCrushableTet::pack_forward_comm(int n, int *list, double *buf, int, int *
       buf[m++] = atom->rmass[i];
     } else {
       buf[m++] = nodal_weight[list[k]];
-      buf[m++] = nodal_rate[list[k]];
+      buf[m++] = nodal_mean[list[k]];
     }
   }
   return m;
@@ -1219,7 +1285,7 @@ void FixCrushableTet::unpack_forward_comm(int n, int first, double *buf)
       atom->rmass[k] = buf[m++];
     } else {
       nodal_weight[k] = buf[m++];
-      nodal_rate[k] = buf[m++];
+      nodal_mean[k] = buf[m++];
     }
   }
 }

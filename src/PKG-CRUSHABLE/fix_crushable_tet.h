@@ -215,9 +215,23 @@ class FixCrushableTet : public Fix {
   enum class CommPass { Mass, NodalSums, Temperature, Exposed, NodeState, Flags };
   CommPass comm_pass;                // what the fix's own reverse/forward communication carries
   bool nodal_dilatation;             // volumetric strain rate averaged over the nodes (anti-locking)
-  std::vector<double> nodal_weight, nodal_rate;    // per local+ghost node: sum V/4, sum V/4 tr L
+  double nodal_blend;                // beta: the share of the nodal average in tr L and the pressure
+  // per local+ghost node: sum V/4 and sum V/4 x (an element value), then the mean: tr L before the
+  // material update, the pressure after it
+  std::vector<double> nodal_weight, nodal_mean;
   void average_dilatation();
   void sum_over_nodes();                           // reverse then forward comm of the two sums
+  // the elements of the pass whose forces wait for the nodal pressures (volumetric nodal)
+  struct PendingForce {
+    int element;
+    int nodes[4];
+    Eigen::Matrix3d stress;        // sigma - q I of the element
+    double pressure;    // the element's own material pressure
+    double volume;      // at the current positions
+  };
+  std::vector<PendingForce> pending_forces;
+  void add_element_forces(const crushable::TetGeometry &g, const int *j, const Eigen::Matrix3d &stress);
+  void add_nodal_pressure_forces();
   std::string theta_variable;                      // atom-style variable for the initial temperature
   bool conduction;                                 // heat conduction between elements (eq. 13)
   int faces_index;                                 // custom array: neighbour element across each face

@@ -79,3 +79,37 @@ TEST_F(FixTetPlasticity, NodalDilatationRemovesVolumetricLocking)
   EXPECT_LT(-nodal.sxx, 1.15 * 1.19e9);
   EXPECT_GT(-nodal.sxx, 1.19e9);
 }
+
+TEST_F(FixTetPlasticity, NodalPressureIsEnergyConjugate)
+{
+  // a free steel block sheared apart (v = a (x - xc), -a (y - yc), 0; 100 m/s at its faces), so that
+  // it flows plastically without supports: kinetic energy + internal work is conserved. With the
+  // nodal-averaged pressure the element forces take the transpose of the averaging that gave the
+  // material its dilatation, so its work is the forces' work (before, the forces took each element's
+  // own dilatation and the balance drifted by 2.5e-3 to 4e-3 in the Taylor tests)
+  double balance[2] = {0.0, 0.0}, plastic[2] = {0.0, 0.0};
+  const char *modes[2] = {"element", "nodal"};
+  for (int m = 0; m < 2; ++m) {
+    TearDown();
+    SetUp();
+    for (const std::string &line :
+         {std::string("units si"), std::string("atom_style sphere"), std::string("atom_modify map array"),
+          std::string("boundary s s s"), std::string("newton on"), std::string("comm_modify vel yes cutoff 0.012"),
+          "crushable/read_mesh " + kBox,
+          "fix tet crushable_elements crushable/tet material block " + kSteel + " dt/safety 0.5 volumetric " +
+              std::string(modes[m]),
+          std::string("fix nve crushable_nodes nve"), std::string("variable xc equal xcm(crushable_nodes,x)"),
+          std::string("variable yc equal xcm(crushable_nodes,y)"), std::string("variable vx atom 1e4*(x-v_xc)"),
+          std::string("variable vy atom -1e4*(y-v_yc)"),
+          std::string("velocity crushable_nodes set v_vx v_vy 0.0"),
+          std::string("compute e crushable_nodes crushable/energy tet"), std::string("thermo_style custom step c_e[4]"),
+          std::string("run 2000 post no")})
+      command(line);
+    balance[m] = equal_variable("c_e[4]");
+    plastic[m] = equal_variable("c_e[5]") / equal_variable("c_e[3]");
+  }
+  std::printf("[ nodal    ] energy balance error: element %.2e, nodal %.2e; plastic work %.3f / %.3f of the total\n",
+              balance[0], balance[1], plastic[0], plastic[1]);
+  EXPECT_GT(plastic[1], 0.05) << "the block did not flow";
+  EXPECT_LT(std::fabs(balance[1]), 3e-4);    // the own-dilatation forces: -1.25e-3
+}

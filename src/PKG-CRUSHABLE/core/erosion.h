@@ -26,6 +26,7 @@ struct ErosionCriterion {
   }
   double strain;       // erosion strain (paper Sec. 4.2: 0.5, after [62]); <= 0: never
   double altitude;     // erode once the smallest altitude is below this x its initial value
+  bool failed = false;    // erode once the material has failed (the fix tests it; with strain > 0)
   double volume_ratio_low, volume_ratio_high;    // exp(-strain), exp(strain)
 };
 
