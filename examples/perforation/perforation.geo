@@ -6,6 +6,7 @@
 //   small  (~6.4k, default):       gmsh -3 perforation.geo
 //   coarse (~99k, paper 102 144):  gmsh -3 -setnumber h_fine 0.0009 -setnumber h_coarse 0.005 ...
 //   fine   (~240k, paper 244 512): gmsh -3 -setnumber h_fine 0.00065 -setnumber h_coarse 0.004 ...
+//   axis   (~27k, fine near the axis only): ... -setnumber h_fine 0.0009 -setnumber r_fine 0.006 -setnumber h_coarse 0.008
 // (examples/perforation/make_meshes.sh writes all three).
 SetFactory("OpenCASCADE");
 
