@@ -200,8 +200,10 @@ TEST_F(ContactErosion, RestartWithParticlesEndsWhereTheStraightRunEnds)
 
 TEST_F(ContactErosion, ElasticSphereOnPlateFollowsHertz)
 {
-  // steel sphere R = 5 mm at 5 m/s on a 8 mm steel plate, elastic (far below yield). Hertz:
-  // t_c = 2.868 (m*^2 / (R E*^2 v))^(1/5). With the penalty modulus of the pinballs 10 x E* the
+  // steel sphere R = 5 mm at 5 m/s on a 8 mm steel plate. Hertz: t_c = 2.868 (m*^2 / (R E*^2 v))^(1/5).
+  // Not elastic: Hertz's peak pressure, 6.6 GPa, is far above the 4340's onset of yield under a
+  // sphere (about 1.6 A = 1.3 GPa), and the plate is finite; the 15% tolerance covers that (the mesh
+  // study of an elastic sphere on a rigid block is in doc/pair_crushable_contact.rst). With the penalty modulus of the pinballs 10 x E* the
   // contact layer is stiff beside the bodies' own compliance, and the elements' time step stays
   // the limit.
   run_lines(set_up(kSphereOnPlate, 0.007));
