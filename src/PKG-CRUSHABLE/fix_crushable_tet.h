@@ -225,9 +225,9 @@ class FixCrushableTet : public Fix {
   struct PendingForce {
     int element;
     int nodes[4];
-    Eigen::Matrix3d stress;        // sigma - q I of the element
-    double pressure;    // the element's own material pressure
-    double volume;      // at the current positions
+    Eigen::Matrix3d stress;    // sigma - q I of the element
+    double pressure;           // the element's own material pressure
+    double volume;             // at the current positions
   };
   std::vector<PendingForce> pending_forces;
   void add_element_forces(const crushable::TetGeometry &g, const int *j, const Eigen::Matrix3d &stress);

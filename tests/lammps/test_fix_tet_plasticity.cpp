@@ -85,8 +85,8 @@ TEST_F(FixTetPlasticity, NodalPressureIsEnergyConjugate)
   // a free steel block sheared apart (v = a (x - xc), -a (y - yc), 0; 100 m/s at its faces), so that
   // it flows plastically without supports: kinetic energy + internal work is conserved. With the
   // nodal-averaged pressure the element forces take the transpose of the averaging that gave the
-  // material its dilatation, so its work is the forces' work (before, the forces took each element's
-  // own dilatation and the balance drifted by 2.5e-3 to 4e-3 in the Taylor tests)
+  // material its dilatation, so its work is the forces' work (forces with each element's own
+  // pressure instead give -1.25e-3 here)
   double balance[2] = {0.0, 0.0}, plastic[2] = {0.0, 0.0};
   const char *modes[2] = {"element", "nodal"};
   for (int m = 0; m < 2; ++m) {
