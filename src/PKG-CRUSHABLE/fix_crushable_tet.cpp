@@ -906,7 +906,8 @@ void FixCrushableTet::add_element_forces(const crushable::TetGeometry &g, const 
 //   p~_e = beta mean over its 4 nodes of p_a + (1 - beta) p_e,  p_a = sum_e (V_e / 4) p_e / sum_e V_e / 4,
 // the transpose of the averaging that gave the material its tr L (average_dilatation). Then the
 // power of the forces, sum_e V_e p~_e tr L_e = sum_a p_a W_a tr_a (beta part), equals the work the
-// material was given, sum_e V_e p_e tr~_e: the averaged pressure is energy-conjugate.
+// material was given, sum_e V_e p_e tr~_e, up to the half step between the volumes weighing the two
+// averages (mid-step there, current here): the averaged pressure is energy-conjugate.
 void FixCrushableTet::add_nodal_pressure_forces()
 {
   const int nall = atom->nlocal + atom->nghost;
