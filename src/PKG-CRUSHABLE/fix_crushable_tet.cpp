@@ -858,7 +858,7 @@ void FixCrushableTet::element_loop(bool advance)
       c = mat.sound_speed(st);
     }
     if (nodal_dilatation)    // the pressure waits for its nodal average (add_nodal_pressure_forces)
-      pending_forces.push_back({i, {j[0], j[1], j[2], j[3]}, sigma - q * Mat3::Identity(), -sigma.trace() / 3.0, g.volume});
+      pending_forces.push_back({i, {j[0], j[1], j[2], j[3]}, sigma - q * Mat3::Identity(), -sigma.trace() / 3.0, g});
     else
       add_element_forces(g, j, sigma - q * Mat3::Identity());
     const double dt_element = crushable::tet_stable_time_step(bv, g.min_altitude, c, own_trace);
@@ -915,8 +915,8 @@ void FixCrushableTet::add_nodal_pressure_forces()
   nodal_mean.assign(nall, 0.0);
   for (const PendingForce &e : pending_forces)
     for (const int a : e.nodes) {
-      nodal_weight[a] += 0.25 * e.volume;
-      nodal_mean[a] += 0.25 * e.volume * e.pressure;
+      nodal_weight[a] += 0.25 * e.geometry.volume;
+      nodal_mean[a] += 0.25 * e.geometry.volume * e.pressure;
     }
   sum_over_nodes();
   for (int a = 0; a < nall; ++a)
@@ -925,9 +925,7 @@ void FixCrushableTet::add_nodal_pressure_forces()
     const int *j = e.nodes;
     const double p_nodal = 0.25 * (nodal_mean[j[0]] + nodal_mean[j[1]] + nodal_mean[j[2]] + nodal_mean[j[3]]);
     const double p_used = nodal_blend * p_nodal + (1.0 - nodal_blend) * e.pressure;
-    std::array<Vec3d, 4> X, V;
-    gather(atom->x, atom->v, j, X, V);
-    add_element_forces(crushable::tet_geometry(X), j, e.stress + (e.pressure - p_used) * Mat3::Identity());
+    add_element_forces(e.geometry, j, e.stress + (e.pressure - p_used) * Mat3::Identity());
     // the output columns give the stress the element acts with (pressure and normal stresses)
     double *o = peratom[e.element];
     o[0] += p_used - e.pressure;

@@ -29,10 +29,10 @@ FixStyle(crushable/tet,FixCrushableTet);
 #include "core/energy_guard.h"
 #include "core/erosion.h"
 #include "core/material_constants.h"
+#include "core/tet_element.h"
 
 namespace crushable {
 class ElementMaterial;
-struct TetGeometry;
 struct PointScalars;
 }
 
@@ -227,7 +227,7 @@ class FixCrushableTet : public Fix {
     int nodes[4];
     Eigen::Matrix3d stress;    // sigma - q I of the element
     double pressure;           // the element's own material pressure
-    double volume;             // at the current positions
+    crushable::TetGeometry geometry;    // at the current positions
   };
   std::vector<PendingForce> pending_forces;
   void add_element_forces(const crushable::TetGeometry &g, const int *j, const Eigen::Matrix3d &stress);
