@@ -27,7 +27,8 @@ class ComputeCrushableEnergy : public Compute {
   std::string fix_id;
   class Fix *elements;
   bool have_reference;
-  double reference;    // total energy at the first evaluation
+  double reference;             // total energy at the first evaluation
+  double reference_external;    // work of other fixes at the first evaluation
 };
 
 }    // namespace LAMMPS_NS

@@ -45,7 +45,7 @@ namespace {
 constexpr int kOutputColumns = 15;
 // global vector: the energies 1-6, the stable step 7, then 8 EROSION, 9 the pair styles' stable
 // step, 10 the number of particles, 11 the contact's largest overlap
-constexpr int kVectorSize = 11;
+constexpr int kVectorSize = 12;
 // an element whose stable step is below this fraction of the mesh's typical one is warned about
 constexpr double kSliverFactor = 0.1;
 // an element whose stable step falls below this fraction of the first set-up's smallest one has
@@ -258,7 +258,7 @@ void FixCrushableTet::post_constructor()
 
 int FixCrushableTet::setmask()
 {
-  return PRE_REVERSE | END_OF_STEP | PRE_EXCHANGE | POST_NEIGHBOR;
+  return INITIAL_INTEGRATE | PRE_REVERSE | POST_FORCE | END_OF_STEP | PRE_EXCHANGE | POST_NEIGHBOR;
 }
 
 void FixCrushableTet::init()
@@ -287,6 +287,7 @@ void FixCrushableTet::init()
 
   assign_materials(false);
   warn_without_contact();
+  warn_earlier_force_fixes();
 }
 
 // Body index of each material's node group: nodes of body b have atom type b + 1 (read_mesh).
@@ -660,7 +661,18 @@ void FixCrushableTet::check_step_limit()
 
 void FixCrushableTet::setup(int)
 {
-  end_of_step();    // the first step already obeys the stable time step
+  post_force(0);    // the set-up's own forces: the later fixes' set-up adds theirs after this
+  external_power_known = false;
+  finish_step();    // the first step already obeys the stable time step
+}
+
+// The power of the later fixes' forces at the run's start, P_0, before anything moves: the forces
+// are still the set-up's (this fix comes before the integrators that kick the velocities).
+void FixCrushableTet::initial_integrate(int)
+{
+  if (external_power_known) return;
+  external_power = external_power_now();
+  external_power_known = true;
 }
 
 void FixCrushableTet::pre_reverse(int, int)
@@ -968,6 +980,65 @@ void FixCrushableTet::write_output(int i, const crushable::PointScalars &s, cons
 // of all elements (and of the contact).
 void FixCrushableTet::end_of_step()
 {
+  book_external_work();
+  finish_step();
+}
+
+// The forces of the fixes defined after this one act between post_force and the end of the step:
+// their power P = sum (f - f_own) . v at the step's end, integrated by the trapezoid over the step,
+// dt (P_n + P_n+1) / 2, which is what velocity Verlet's kinetic energy sees of a force (exact for a
+// constant force on a free mass). P_0 is taken before the run's first kick (initial_integrate).
+void FixCrushableTet::post_force(int)
+{
+  const int nlocal = atom->nlocal;
+  own_forces.resize(3 * static_cast<std::size_t>(nlocal));
+  double **f = atom->f;
+  for (int i = 0; i < nlocal; ++i)
+    for (int d = 0; d < 3; ++d) own_forces[3 * i + d] = f[i][d];
+}
+
+double FixCrushableTet::external_power_now() const
+{
+  double power = 0.0;
+  double **f = atom->f, **v = atom->v;
+  const int nlocal = std::min(atom->nlocal, static_cast<int>(own_forces.size() / 3));
+  for (int i = 0; i < nlocal; ++i)
+    if (atom->mask[i] & (nodes_bit | particles_bit))
+      for (int d = 0; d < 3; ++d) power += (f[i][d] - own_forces[3 * i + d]) * v[i][d];
+  return power;
+}
+
+void FixCrushableTet::book_external_work()
+{
+  const double power = external_power_now();
+  // per rank: atoms move between ranks, but the sum over ranks of the ranks' trapezoids is the
+  // trapezoid of the sums
+  if (!external_power_known) external_power = power;
+  energy[EXTERNAL] += 0.5 * update->dt * (external_power + power);    // SI: N m/s = W
+  external_power = power;
+  external_power_known = true;
+}
+
+// A fix with forces that comes before this one changes the forces before post_force sees them:
+// its work is not booked. Said once, at the first set-up.
+void FixCrushableTet::warn_earlier_force_fixes()
+{
+  if (force_fixes_warned) return;
+  force_fixes_warned = true;
+  std::string earlier;
+  for (const auto *ifix : modify->get_fix_list()) {
+    if (ifix == this) break;
+    if (const_cast<Fix *>(ifix)->setmask() & FixConst::POST_FORCE)
+      earlier += fmt::format("{}{} ({})", earlier.empty() ? "" : ", ", ifix->id, ifix->style);
+  }
+  if (!earlier.empty() && comm->me == 0)
+    error->warning(FLERR, "fix crushable/tet: fix {} change(s) forces but come(s) before fix crushable/tet: "
+                          "their work is not in the energy balance (compute crushable/energy, energy/guard); "
+                          "define them after fix crushable/tet", earlier);
+}
+
+void FixCrushableTet::finish_step()
+{
   convert_eroded();
   guard_energy(false);
   double dtmin = 0.0;
@@ -999,6 +1070,7 @@ double FixCrushableTet::compute_vector(int n)
   if (n == 9) return static_cast<double>(nparticles);
   double mine = 0.0, all = 0.0;
   if (n < 6) mine = energy[n];
+  else if (n == 11) mine = energy[EXTERNAL];
   else if (n == 6) mine = dt_stable;
   else if (n == 7) mine = energy[EROSION];
   else mine = std::min(dt_contact, dt_particles);
@@ -1025,6 +1097,9 @@ namespace {
 // first value of the global record: files without it (their first value is an energy) predate the
 // material records, and are read as energies and the particle count alone (all in the buffer)
 constexpr double kMaterialRecordsTag = -7.20261220e77;
+// the same with the external work among the energies (files with the tag above have one energy less)
+constexpr double kExternalWorkTag = -7.20261221e77;
+constexpr int kEnergiesWithoutExternal = 7;
 constexpr int kRecordHeader = 2;    // the tag, the number of material records
 }    // namespace
 
@@ -1037,7 +1112,7 @@ void FixCrushableTet::write_restart(FILE *fp)
   for (const auto &b : bodies)
     records += fmt::format("{}\n{}\n{}\n{:.17g}\n{}\n", b.body, b.group, b.file, b.material->reference_density(),
                            b.material->constants().serialise());
-  const double header[kRecordHeader] = {kMaterialRecordsTag, static_cast<double>(bodies.size())};
+  const double header[kRecordHeader] = {kExternalWorkTag, static_cast<double>(bodies.size())};
   const double count = static_cast<double>(nparticles);
   int size = (kRecordHeader + NENERGY + 1) * sizeof(double) + static_cast<int>(records.size()) + 1;
   fwrite(&size, sizeof(int), 1, fp);
@@ -1050,10 +1125,12 @@ void FixCrushableTet::write_restart(FILE *fp)
 void FixCrushableTet::restart(char *buf)
 {
   const auto *values = reinterpret_cast<const double *>(buf);
-  const bool records = values[0] == kMaterialRecordsTag;
+  const bool records = values[0] == kMaterialRecordsTag || values[0] == kExternalWorkTag;
+  const int nenergy = values[0] == kExternalWorkTag ? NENERGY : kEnergiesWithoutExternal;
   const double *tallies = records ? values + kRecordHeader : values;
-  for (int k = 0; k < NENERGY; ++k) energy[k] = comm->me == 0 ? tallies[k] : 0.0;
-  nparticles = static_cast<bigint>(tallies[NENERGY]);
+  std::fill(energy, energy + NENERGY, 0.0);
+  for (int k = 0; k < nenergy; ++k) energy[k] = comm->me == 0 ? tallies[k] : 0.0;
+  nparticles = static_cast<bigint>(tallies[nenergy]);
   if (!records) {
     if (comm->me == 0)
       error->warning(FLERR, "fix crushable/tet: this restart file predates the material records; the "
@@ -1061,7 +1138,7 @@ void FixCrushableTet::restart(char *buf)
     return;
   }
   const int nrecords = static_cast<int>(values[1]);
-  std::string text(buf + (kRecordHeader + NENERGY + 1) * sizeof(double));
+  std::string text(buf + (kRecordHeader + nenergy + 1) * sizeof(double));
   std::vector<RestartMaterial> written;
   try {
     read_material_records(text, nrecords, written);

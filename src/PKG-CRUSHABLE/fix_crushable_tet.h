@@ -38,6 +38,12 @@ struct PointScalars;
 
 namespace LAMMPS_NS {
 
+// Relative energy balance error of compute crushable/energy and the energy guard: the change of the
+// balance over the energy in play, what the bodies started with plus the work done on them (as an
+// explicit code's energy ratio divides by the initial energy plus the external work); the work a
+// drag takes out does not shrink it. 0 while nothing is in play.
+double crushable_balance_error(double total, double reference, double external_work);
+
 // Told by fix crushable/tet, on every rank together, when the step's conversions are done (the
 // new particles and the newly exposed surface flagged on the ghosts too, the positions those of
 // the step's forces): pair crushable/contact counts the contact energy they released then.
@@ -59,6 +65,8 @@ class FixCrushableTet : public Fix {
   void setup(int) override;
   void setup_pre_reverse(int, int) override;
   void pre_reverse(int, int) override;
+  void initial_integrate(int) override;
+  void post_force(int) override;
   void end_of_step() override;
   void post_run() override;
   void pre_exchange() override;
@@ -176,8 +184,8 @@ class FixCrushableTet : public Fix {
   };
   // the energy guard (fix_crushable_tet_energy_guard.cpp)
   struct EnergyTerms {
-    double kinetic = 0.0, work = 0.0, removed = 0.0, contact = 0.0;
-    double total() const;
+    double kinetic = 0.0, work = 0.0, removed = 0.0, contact = 0.0, external = 0.0;
+    double total() const;    // kinetic + work + removed + contact - external
   };
   crushable::EnergyGuard guard{0.01};
   bool guard_stop = false;
@@ -210,8 +218,20 @@ class FixCrushableTet : public Fix {
   CrushableConversionListener *conversion_listener = nullptr;
   // local energy accumulators (J), see compute_vector; EROSION: kinetic energy of the nodes' motion
   // relative to the particle, which a conversion removes
-  enum Energy { WORK = 0, PLASTIC, DAMAGE_HEAT, FRACTURE, COMPACTION, VISCOUS, EROSION, NENERGY };
+  // EXTERNAL: work done on the nodes and particles by the forces of the fixes after this one
+  // (setforce on moving nodes, walls, drag), see book_external_work
+  enum Energy { WORK = 0, PLASTIC, DAMAGE_HEAT, FRACTURE, COMPACTION, VISCOUS, EROSION, EXTERNAL, NENERGY };
   double energy[NENERGY];
+  // the external work: each step's forces of this fix, the pairs and the elements (post_force, run
+  // before the fixes defined after this one), and the power of what the later fixes added, on this rank
+  std::vector<double> own_forces;
+  double external_power = 0.0;
+  bool external_power_known = false;    // false until the run's P_0 is known
+  void book_external_work();
+  double external_power_now() const;    // this rank's sum (f - f_own) . v
+  void finish_step();                   // conversions, the energy guard and the time step
+  void warn_earlier_force_fixes();
+  bool force_fixes_warned = false;
   enum class CommPass { Mass, NodalSums, Temperature, Exposed, NodeState, Flags };
   CommPass comm_pass;                // what the fix's own reverse/forward communication carries
   bool nodal_dilatation;             // volumetric strain rate averaged over the nodes (anti-locking)

@@ -136,6 +136,63 @@ TEST_F(FixTet, ElasticWaveTravelsAtTheDilatationalSpeed)
   EXPECT_NEAR(0.1 / (t_far - t_near), c, 0.01 * c);
 }
 
+TEST_F(FixTet, PistonWorkIsInTheBalance)
+{
+  // a bar in uniaxial strain (rollers on its sides) pushed at x = 0 at v = 0.5 m/s by nodes held
+  // at that speed (setforce 0 0 0 after the fix): until the wave reflects, the piston does the work
+  // rho c v^2 A t of the 1D solution, and the balance of compute crushable/energy closes with it
+  mesh(kBar);
+  command("fix tet crushable_elements crushable/tet material bar " + kSAC7 + " dt/safety 0.5 viscosity 0 0");
+  command("fix nve crushable_nodes nve");
+  for (const char *side : {"ymin", "ymax"}) command(std::string("fix roll_") + side + " " + side + " setforce NULL 0 NULL");
+  for (const char *side : {"zmin", "zmax"}) command(std::string("fix roll_") + side + " " + side + " setforce NULL NULL 0");
+  command("velocity xmin set 0.5 0 0");
+  command("fix piston xmin setforce 0 0 0");
+  command("compute e crushable_nodes crushable/energy tet");
+  command("run 0 post no");
+  const double e0 = equal_variable("c_e[3]");
+  // 40 us: the front is at 0.15 m of the 0.2 m bar
+  command("variable now equal time");
+  command("fix stop all halt 1 v_now > 4e-5 error continue");
+  command("run 100000 post no");
+  const double t = equal_variable("time");
+  ASSERT_GT(t, 4e-5);
+  ASSERT_LT(t, 4.1e-5);
+  const double c = std::sqrt((15.9e9 + 4.0 / 3.0 * 14.9e9) / 2440.0), v = 0.5, area = 0.005 * 0.005;
+  const double expected = 2440.0 * c * v * v * area * t;
+  const double work = equal_variable("c_e[12]");
+  EXPECT_NEAR(work, expected, 0.03 * expected);
+  // the balance closes to 1e-3 of the energy in play (what the run started with, the piston
+  // nodes' kinetic energy, plus the work); without the work the error would be 1
+  EXPECT_GT(work, 100.0 * e0);
+  EXPECT_LT(std::fabs(equal_variable("c_e[4]")), 1e-3);
+  EXPECT_NEAR(equal_variable("c_e[3]"), e0, 1e-3 * (e0 + work));
+}
+
+// A fix with forces defined before fix crushable/tet changes the forces before it sees them: its
+// work cannot be booked, and the fix says so once.
+TEST_F(FixTet, ForceFixesBeforeTheFixAreWarnedAbout)
+{
+  mesh(kBox);
+  command("fix drag crushable_nodes viscous 0.02");
+  const std::string log = CRUSHABLE_TEST_BINARY_DATA "/order_np" + std::to_string(nprocs()) + ".log";
+  command("log " + log);
+  command("fix tet crushable_elements crushable/tet material block " + kSteel + " dt/safety 0.5");
+  command("fix nve crushable_nodes nve");
+  command("run 1 post no");
+  command("run 1 post no");
+  command("log none");
+  int me = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (me != 0) return;
+  std::ifstream in(log);
+  int warnings = 0;
+  for (std::string line; std::getline(in, line);)
+    if (line.find("fix drag (viscous) change(s) forces but come(s) before fix crushable/tet") != std::string::npos)
+      ++warnings;
+  EXPECT_EQ(warnings, 1);
+}
+
 TEST_F(FixTet, VibratingBlockConservesEnergy)
 {
   // free elastic block, initial velocity field of a bending-like mode: kinetic + internal work stays
@@ -160,9 +217,10 @@ TEST_F(FixTet, VibratingBlockConservesEnergy)
   EXPECT_LT(equal_variable("c_ke"), 0.99 * e0) << "the block did not deform";
 }
 
-// The energy guard on a case built to break the balance: the vibrating block with a viscous drag
-// on its nodes (fix viscous, whose work is in no tally). It warns when the error passes 1% and at
-// each doubling; 'stop' stops the run; the same block without the drag says nothing.
+// The energy guard on a case built to break the balance: the vibrating block whose velocities a
+// thermostat scales down (fix temp/berendsen, which changes no force, so its energy is in no tally).
+// It warns when the error passes 1% and at each doubling; 'stop' stops the run; the same block
+// without it says nothing, nor with a viscous drag, whose work is booked as work of other fixes.
 TEST_F(FixTet, EnergyGuardWarnsAtTheBoundAndEachDoubling)
 {
   vibrating_block();
@@ -185,6 +243,17 @@ TEST_F(FixTet, EnergyGuardWarnsAtTheBoundAndEachDoubling)
   command("log none");
   if (me == 0) EXPECT_TRUE(thresholds().empty()) << "a warning for a balanced run";
   command("fix drag crushable_nodes viscous 0.02");
+  command("compute e crushable_nodes crushable/energy tet");
+  command("log " + log);
+  command("run 2000 post no");
+  command("log none");
+  if (me == 0) EXPECT_TRUE(thresholds().empty()) << "a warning for the booked work of fix viscous";
+  EXPECT_LT(equal_variable("c_e[12]"), 0.0) << "the drag did no work";
+  EXPECT_LT(std::fabs(equal_variable("c_e[4]")), 1e-3);
+  command("unfix drag");
+  command("compute temp_nodes crushable_nodes temp");
+  command("fix cool crushable_nodes temp/berendsen 1 1 2e-4");
+  command("fix_modify cool temp temp_nodes");
   command("log " + log);
   command("run 2000 post no");
   command("log none");
@@ -312,6 +381,8 @@ TEST_F(FixTet, RestartEndsWhereTheStraightRunEnds)
   const double straight = probe(a);
   a->input->one("variable work equal f_tet[1]");
   const double work_straight = a->input->variable->compute_equal("v_work");
+  a->input->one("variable piston_work equal f_tet[12]");
+  const double piston_straight = a->input->variable->compute_equal("v_piston_work");
   delete a;
   // the same 300 last steps from the restart file
   auto *b = make();
@@ -322,8 +393,13 @@ TEST_F(FixTet, RestartEndsWhereTheStraightRunEnds)
                                  "run 300 post no"})
     b->input->one(line);
   const double restarted = probe(b);
+  // the piston's work goes on from the restart file's
+  b->input->one("variable piston_work equal f_tet[12]");
+  const double piston_restarted = b->input->variable->compute_equal("v_piston_work");
   delete b;
   EXPECT_GT(work_straight, 0.0);
+  EXPECT_GT(piston_straight, 0.0);
+  EXPECT_NEAR(piston_restarted, piston_straight, 1e-6 * piston_straight);
   EXPECT_NEAR(restarted, straight, 1e-9 * std::fabs(straight));
 }
 
