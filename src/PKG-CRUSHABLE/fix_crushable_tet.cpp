@@ -45,7 +45,7 @@ namespace {
 constexpr int kOutputColumns = 15;
 // global vector: the energies 1-6, the stable step 7, then 8 EROSION, 9 the pair styles' stable
 // step, 10 the number of particles, 11 the contact's largest overlap
-constexpr int kVectorSize = 12;
+constexpr int kVectorSize = 14;
 // an element whose stable step is below this fraction of the mesh's typical one is warned about
 constexpr double kSliverFactor = 0.1;
 // an element whose stable step falls below this fraction of the first set-up's smallest one has
@@ -218,7 +218,8 @@ FixCrushableTet::FixCrushableTet(LAMMPS *lmp, int narg, char **arg) :
   extvector = -1;
   extlist = new int[size_vector];
   for (int k = 0; k < size_vector; ++k) extlist[k] = 1;
-  extlist[6] = extlist[8] = extlist[10] = 0;    // time steps and the overlap are intensive
+  // time steps, the overlap and the step's limiter are intensive
+  extlist[6] = extlist[8] = extlist[10] = extlist[12] = extlist[13] = 0;
   comm_reverse = 2;
   comm_forward = 7;    // the most: node velocity, force and mass before a conversion
   restart_peratom = 1;
@@ -780,6 +781,7 @@ void FixCrushableTet::element_loop(bool advance)
   const double t_start = update->atime + (update->ntimestep - update->atimestep - (advance ? 1 : 0)) * dt;
   const crushable::BulkViscosity bv{visc_quadratic, visc_linear};
   dt_stable = std::numeric_limits<double>::infinity();
+  dt_stable_element = 0;
   eroded.clear();
   pending_forces.clear();
   const bool erosion = advance && erosion_criterion.strain > 0.0;
@@ -874,7 +876,10 @@ void FixCrushableTet::element_loop(bool advance)
     else
       add_element_forces(g, j, sigma - q * Mat3::Identity());
     const double dt_element = crushable::tet_stable_time_step(bv, g.min_altitude, c, own_trace);
-    dt_stable = std::min(dt_stable, dt_element);
+    if (dt_element < dt_stable) {
+      dt_stable = dt_element;
+      dt_stable_element = atom->tag[i];
+    }
     // (an element that becomes a particle at the end of this step is exempt)
     if (advance && dt_element < kCollapseFactor * dt_reference && (eroded.empty() || eroded.back() != i))
       fail(fmt::format("fix crushable/tet: at step {} element {} at ({:.4g}, {:.4g}, {:.4g}) m needs a time step "
@@ -1065,9 +1070,32 @@ void FixCrushableTet::finish_step()
   output->reset_dt();
 }
 
+// Collective: the rank with the smallest stable step says what sets it; the rank with the smallest
+// element step names that element. Asked only when the output wants it (two small reductions).
+std::pair<int, tagint> FixCrushableTet::step_limiter()
+{
+  const double limits[4] = {dt_stable, dt_contact, dt_particles, dt_conduction};
+  int code = 0;
+  for (int k = 1; k < 4; ++k)
+    if (limits[k] < limits[code]) code = k;
+  struct {
+    double value;
+    int rank;
+  } step{limits[code], comm->me}, step_all{}, element{dt_stable, comm->me}, element_all{};
+  MPI_Allreduce(&step, &step_all, 1, MPI_DOUBLE_INT, MPI_MINLOC, world);
+  MPI_Allreduce(&element, &element_all, 1, MPI_DOUBLE_INT, MPI_MINLOC, world);
+  int limiter = std::isfinite(step_all.value) ? code + 1 : 0;
+  tagint tag = dt_stable_element;
+  MPI_Bcast(&limiter, 1, MPI_INT, step_all.rank, world);
+  MPI_Bcast(&tag, 1, MPI_LMP_TAGINT, element_all.rank, world);
+  return {limiter, std::isfinite(element_all.value) ? tag : 0};
+}
+
 double FixCrushableTet::compute_vector(int n)
 {
   if (n == 9) return static_cast<double>(nparticles);
+  if (n == 12) return static_cast<double>(step_limiter().first);
+  if (n == 13) return static_cast<double>(step_limiter().second);
   double mine = 0.0, all = 0.0;
   if (n < 6) mine = energy[n];
   else if (n == 11) mine = energy[EXTERNAL];

@@ -20,6 +20,7 @@ FixStyle(crushable/tet,FixCrushableTet);
 #include "fix.h"
 
 #include <array>
+#include <utility>
 #include <memory>
 #include <string>
 #include <vector>
@@ -206,6 +207,10 @@ class FixCrushableTet : public Fix {
   int nodes_index, body_index, volume_index;    // custom per-atom arrays of crushable/read_mesh
 
   double dt_stable;                  // smallest stable time step of the local elements, last step
+  tagint dt_stable_element = 0;     // the local element that has it (atom ID of its carrier)
+  // what sets the step over all ranks (1 an element, 2 the contact, 3 the particles, 4 conduction)
+  // and the element with the smallest stable step: values 13 and 14 of the global vector
+  std::pair<int, tagint> step_limiter();
   // the element that sets the stable step at the set-up, and the mesh's typical step, reported once
   struct StepLimit {
     double dt = 0.0, altitude = 0.0, speed = 0.0, log_sum = 0.0, centroid[3] = {0.0, 0.0, 0.0};

@@ -478,7 +478,7 @@ void PairCrushableContact::find_surface_contacts(int ii)
   }
   // nearest first, so that the elements whose every point lies beyond the nearest face found so far
   // are left out: their faces could not change the distance, its sign or its gradient (half of the
-  // face tests of the coarse perforation; doc/performance.md (e))
+  // face tests of the coarse perforation; CHANGELOG.md)
   std::sort(candidates.begin(), candidates.end(), [](const Candidate &a, const Candidate &b) {
     return a.lower_bound < b.lower_bound || (a.lower_bound == b.lower_bound && a.j < b.j);
   });

@@ -183,7 +183,7 @@ void PairCrushableSph::fill(int i)
 // passes of compute() use them. Pairs interact when both are particles of one body and lie
 // within their support 2 h_ij, h_ij = (h_i + h_j)/2: about a third of the listed pairs (the lists
 // reach 2 h_ij + skin), so this test is one loop with i's values at hand (as a call per listed
-// pair it was 10% of the coarse perforation's samples; doc/performance.md (i)).
+// pair it was 10% of the coarse perforation's samples; CHANGELOG.md).
 void PairCrushableSph::find_near()
 {
   near.clear();

@@ -73,7 +73,7 @@ class PairCrushableSph : public Pair {
   std::vector<int> particle_body;    // per local + ghost atom: its body if a particle, else -1
   // per local + ghost particle, this step: what the pair passes read of a neighbour j besides its
   // stress, in one cache line instead of j's rows of x, v and data (the passes wait on the
-  // neighbours' rows; doc/performance.md (j)). Positions and velocities do not change within
+  // neighbours' rows; CHANGELOG.md). Positions and velocities do not change within
   // compute(); the volume is the one before this step's material update (the kernel sums' V_j).
   struct alignas(64) Neighbour {
     Eigen::Vector3d x;

@@ -664,7 +664,11 @@ TEST_F(FixTet, HeatConductionFollowsTheErfSolution)
 TEST_F(FixTet, SliverThatSetsTheTimeStepIsNamed)
 {
   const std::string text = set_up_log(CRUSHABLE_TEST_DATA "/sliver.msh", "2.0");
+  // and the global vector says so: an element sets the step (13), this one (14)
+  const double limiter = equal_variable("f_tet[13]"), element = equal_variable("f_tet[14]");
   if (lmp->comm->me != 0) return;
+  EXPECT_EQ(limiter, 1.0);
+  EXPECT_EQ(element, 7.0);
   // the sliver is the second tetrahedron (atom ID 7 after the 5 nodes and the first carrier); its
   // altitude over the face it sits on is 1e-3 m
   EXPECT_THAT(text, ::testing::ContainsRegex("stable time step [0-9.e+-]+ s \\(before dt/safety\\), set by "

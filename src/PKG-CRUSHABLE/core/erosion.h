@@ -16,7 +16,7 @@ using Vec3d = Eigen::Vector3d;
 // eps_eq = integral of sqrt(2/3 D':D') dt (D' the deviator of the rate of deformation) and the
 // magnitude of the volumetric (logarithmic) strain |ln(V/V0)|.
 // |ln(V/V0)| >= strain is tested as V/V0 outside [exp(-strain), exp(strain)], bounds taken once,
-// instead of a logarithm in each of the two tests of every element-step (doc/performance.md (h)).
+// instead of a logarithm in each of the two tests of every element-step (CHANGELOG.md).
 // So a new strain goes through the constructor (the bounds follow it); altitude may be set alone.
 struct ErosionCriterion {
   ErosionCriterion(double strain_ = 0.5, double altitude_ = 0.1)

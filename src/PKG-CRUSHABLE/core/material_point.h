@@ -20,7 +20,7 @@ struct PointResult {
   double compaction_work = 0.0;
   double stored_energy = 0.0;      // J/m^3 at the end of the step
   // sqrt(2/3 D':D') of the step's L, which the update takes anyway: the erosion strain's rate
-  // (equivalent_strain_increment took it again, 2-3% of an element-step; doc/performance.md (j))
+  // (equivalent_strain_increment took it again, 2-3% of an element-step; CHANGELOG.md)
   double equivalent_rate = 0.0;
   double crack_work = 0.0;         // J/m^3 over the step: opening cracks (part of damage_heat + fracture_energy)
   bool reliable = true;

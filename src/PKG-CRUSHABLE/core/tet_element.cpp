@@ -36,7 +36,7 @@ TetGeometry tet_geometry(const std::array<Vec3d, 4> &x)
 Mat3 tet_velocity_gradient(const TetGeometry &g, const std::array<Vec3d, 4> &v)
 {
   // written out entry by entry: as a sum of four Eigen outer products it was about 5% of a plastic
-  // element-step by the profile, and the step is about 5% faster so (doc/performance.md (h))
+  // element-step by the profile, and the step is about 5% faster so (CHANGELOG.md)
   Mat3 L;
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r)
