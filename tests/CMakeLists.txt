@@ -252,3 +252,5 @@ set_tests_properties(fuzz_readers PROPERTIES TIMEOUT 600 ENVIRONMENT "CRUSHABLE_
 
 # every keyword a style's parser accepts is on its doc page, and the page names none it does not
 add_test(NAME doc_keywords COMMAND ${CRUSHABLE_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check_doc_keywords.py ${PROJECT_SOURCE_DIR})
+# every file of the repository a doc page names exists, and every example input it names runs in a ctest
+add_test(NAME doc_inputs COMMAND ${CRUSHABLE_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check_doc_inputs.py ${PROJECT_SOURCE_DIR})
