@@ -44,7 +44,8 @@ using crushable::Vec3d;
 namespace {
 constexpr int kOutputColumns = 15;
 // global vector: the energies 1-6, the stable step 7, then 8 EROSION, 9 the pair styles' stable
-// step, 10 the number of particles, 11 the contact's largest overlap
+// step, 10 the number of particles, 11 the contact's largest overlap, 12 the work of the later
+// fixes (EXTERNAL), 13 what sets the step, 14 the element with the smallest stable step
 constexpr int kVectorSize = 14;
 // an element whose stable step is below this fraction of the mesh's typical one is warned about
 constexpr double kSliverFactor = 0.1;
@@ -981,8 +982,7 @@ void FixCrushableTet::write_output(int i, const crushable::PointScalars &s, cons
   o[14] = volume;
 }
 
-// Conversion of the eroded elements, then time step control: dt = safety x the smallest stable step
-// of all elements (and of the contact).
+// The step's work of the later fixes, then finish_step.
 void FixCrushableTet::end_of_step()
 {
   book_external_work();
@@ -1042,6 +1042,8 @@ void FixCrushableTet::warn_earlier_force_fixes()
                           "define them after fix crushable/tet", earlier);
 }
 
+// Conversion of the eroded elements, the energy guard, then time step control: dt = safety x the
+// smallest stable step of all elements (and of the contact and the particles).
 void FixCrushableTet::finish_step()
 {
   convert_eroded();

@@ -285,7 +285,7 @@ void PairCrushableSph::compute(int eflag, int vflag)
   for (int i = 0; i < nall; ++i)
     if (particle_body[i] >= 0) {
       std::fill_n(&sums[kSums * i], kSums, 0.0);
-      vmax2[i] = 0.0;
+      vmax2[i] = kNoNeighbour;
     }
 
   find_near();
@@ -357,10 +357,13 @@ void PairCrushableSph::compute(int eflag, int vflag)
   // CFL: 0.6 h / (c + |v_ij|); with fix crushable/tet's dt/safety 0.5, Monaghan's 0.3. Each pair
   // is seen on one rank, which knows both particles (a ghost's h and c came with the forward
   // communication), so the smallest over all ranks of the steps of their local and ghost
-  // particles is the smallest over the particles' whole neighbourhoods.
+  // particles is the smallest over the particles' whole neighbourhoods. A particle with no
+  // neighbour within its support has no SPH force and no velocity gradient: debris in flight has
+  // no SPH stability limit (a step moves it far less than h, so it meets its next neighbour
+  // gradually, and its CFL counts from that step on).
   double dt_min = std::numeric_limits<double>::infinity();
   for (int i = 0; i < nall; ++i)
-    if (particle_body[i] >= 0) {
+    if (particle_body[i] >= 0 && vmax2[i] != kNoNeighbour) {
       const double *di = &data[kData * i];
       dt_min = std::min(dt_min, 0.6 * di[9] / (di[8] + std::sqrt(vmax2[i])));
     }

@@ -58,6 +58,7 @@ class PairCrushableSph : public Pair {
   std::vector<double> sums;
   static constexpr int kSums = 19;
   std::vector<double> vmax2;   // largest |v_i - v_j|^2 over the pairs of each particle seen here
+  static constexpr double kNoNeighbour = -1.0;    // vmax2 of a particle without a pair this step
   CrushableNeighbourLists lists{crushable::Sides::once};    // of the particles, each pair once
   // pvector (compute pair crushable/sph), cumulative on this rank: seconds in compute(), pairs
   // within their support

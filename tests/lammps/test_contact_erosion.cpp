@@ -4,6 +4,8 @@
 #include "lammps_fixture.h"
 
 #include "atom.h"
+#include "fix.h"
+#include "modify.h"
 
 #include <cmath>
 #include <fstream>
@@ -395,6 +397,38 @@ TEST_F(ContactErosion, PlainParticleGradientConservesEnergy)
   std::printf("[ particles] energy balance change over 0.2 us: plain %.2e, corrected %.2e\n", b[0], b[1]);
   EXPECT_LT(std::fabs(b[0]), 0.1 * std::fabs(b[1]));
   expect_error("pair_style crushable/sph tet correction maybe", "Expected boolean parameter");
+}
+
+// Debris in flight has no SPH stability limit: a SAC-7 cube turned into particles at its first step
+// and flying apart (a uniform expansion, 10 km/s at its faces; the concrete fails in tension at
+// once, so nothing holds the particles together) has a particles' stable step while they are within
+// each other's support, and none once every particle has left the others' reach: then nothing sets
+// the step (f_tet[13] = 0).
+TEST_F(ContactErosion, ParticlesInFlightSetNoTimeStep)
+{
+  run_lines(set_up(kCube, 0.006));
+  for (const std::string &line :
+       {"fix tet crushable_elements crushable/tet material cube " + kSAC7 + " erosion 1e-12 dt/safety 0.5",
+        std::string("pair_style crushable/sph tet"), std::string("pair_coeff * *"),
+        std::string("fix nve crushable_nodes nve"), std::string("fix pnve crushable_particles nve"),
+        std::string("variable vx atom 1e6*(x-0.01)"), std::string("variable vy atom 1e6*(y-0.01)"),
+        std::string("variable vz atom 1e6*(z-0.01)"), std::string("velocity crushable_nodes set v_vx v_vy v_vz"),
+        std::string("timestep 1e-9"), std::string("run 2 post no")})
+    command(line);
+  ASSERT_EQ(equal_variable("count(crushable_elements)"), 0.0);
+  const double together = equal_variable("f_tet[9]");
+  EXPECT_TRUE(std::isfinite(together) && together > 0.0) << together;
+  EXPECT_EQ(equal_variable("f_tet[13]"), 3.0) << "the particles do not set the step";
+  // 20 us later the cube has grown 21-fold across: the closest particles, about a quarter of an
+  // element apart at the start, are several supports apart
+  command("variable now equal time");
+  command("fix stop all halt 1 v_now > 2e-5 error continue");
+  command("run 100000 post no");
+  // (read from the fix: an equal-style variable cannot hold inf)
+  auto *tet = lmp->modify->get_fix_by_id("tet");
+  const double apart = tet->compute_vector(8);
+  EXPECT_TRUE(std::isinf(apart)) << apart;
+  EXPECT_EQ(tet->compute_vector(12), 0.0);
 }
 
 TEST_F(ContactErosion, SetUpErrorsAreNamed)
