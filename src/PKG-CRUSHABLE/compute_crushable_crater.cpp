@@ -11,8 +11,11 @@
 
    The face is the triangles, on the node group face-group, of the group's unconverted elements of
    fix crushable/tet fix-ID, projected along the face's normal (the axis along which the group's
-   bounding box is thinnest) onto the group's bounding rectangle, both taken at the first evaluation. Global vector (4): 1 hole diameter, 2 crater diameter (m), 3 hole
-   area, 4 crater area (m^2, of the whole model), from core/face_coverage.h.
+   bounding box is thinnest) onto the group's bounding rectangle, both taken at the first evaluation.
+   Global vector (6): 1 hole diameter, 2 crater diameter (m), 3 hole area, 4 crater area (m^2, of
+   the whole model), from core/face_coverage.h; 5 the see-through hole's diameter (m) and 6 its
+   area: where no element of the group is left at any depth (all their faces projected), the
+   perforation seen through the plate.
 ------------------------------------------------------------------------- */
 
 #include "compute_crushable_crater.h"
@@ -76,7 +79,7 @@ ComputeCrushableCrater::ComputeCrushableCrater(LAMMPS *lmp, int narg, char **arg
     }
   }
   vector_flag = 1;
-  size_vector = 4;
+  size_vector = 6;
   extvector = 0;
   vector = new double[size_vector];
 }
@@ -92,7 +95,8 @@ void ComputeCrushableCrater::init()
   const int igroup = group->find(face_group);
   if (igroup < 0) error->all(FLERR, "compute crushable/crater: face group {} does not exist", face_group);
   face_bit = group->bitmask[igroup];
-  if (group->count(igroup) < 3)
+  // once the window is taken the face may erode away: later runs keep measuring against it
+  if (normal < 0 && group->count(igroup) < 3)
     error->all(FLERR, "compute crushable/crater: face group {} has fewer than 3 atoms; give the node group of a "
                       "physical surface of the mesh", face_group);
 }
@@ -122,7 +126,7 @@ void ComputeCrushableCrater::compute_vector()
   const auto conn = CrushableMesh::find_connectivity(lmp, false);
   const int elements_bit = group->bitmask[group->find(CrushableMesh::kElementsGroup)];
   double **x = atom->x;
-  std::vector<crushable::FaceTriangle> faces;
+  std::vector<crushable::FaceTriangle> faces, body;    // the face's triangles; every element's
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(atom->mask[i] & groupbit) || !(atom->mask[i] & elements_bit)) continue;
     int node[4];
@@ -139,23 +143,34 @@ void ComputeCrushableCrater::compute_vector()
       int f[3], n = 0;
       for (int m = 0; m < 4; ++m)
         if (m != k) f[n++] = node[m];
-      if (!(atom->mask[f[0]] & face_bit) || !(atom->mask[f[1]] & face_bit) || !(atom->mask[f[2]] & face_bit)) continue;
       crushable::FaceTriangle t;
       t.a[0] = x[f[0]][u], t.a[1] = x[f[0]][w];
       t.b[0] = x[f[1]][u], t.b[1] = x[f[1]][w];
       t.c[0] = x[f[2]][u], t.c[1] = x[f[2]][w];
+      body.push_back(t);    // a tetrahedron's shadow is the union of its faces' projections
+      if (!(atom->mask[f[0]] & face_bit) || !(atom->mask[f[1]] & face_bit) || !(atom->mask[f[2]] & face_bit)) continue;
       t.cover = cover;
       faces.push_back(t);
     }
   }
-  std::vector<unsigned char> mine, all;
-  crushable::rasterise(faces, grid, mine);
-  all.resize(mine.size());
-  MPI_Allreduce(mine.data(), all.data(), static_cast<int>(mine.size()), MPI_UNSIGNED_CHAR, MPI_MAX, world);
-  const auto r = crushable::hole_and_crater(all, grid, centre);
   const double whole = std::pow(2.0, symmetry_planes);
-  vector[2] = whole * r.hole_area;
-  vector[3] = whole * r.crater_area;
+  const auto face = crushable::hole_and_crater(rasterise_on_all_ranks(faces, grid), grid, centre);
+  vector[2] = whole * face.hole_area;
+  vector[3] = whole * face.crater_area;
   vector[0] = crushable::equivalent_diameter(vector[2]);
   vector[1] = crushable::equivalent_diameter(vector[3]);
+  // the see-through hole: the open region of the whole group's shadow (its crater is not used)
+  const auto through = crushable::hole_and_crater(rasterise_on_all_ranks(body, grid), grid, centre);
+  vector[5] = whole * through.hole_area;
+  vector[4] = crushable::equivalent_diameter(vector[5]);
+}
+
+std::vector<unsigned char> ComputeCrushableCrater::rasterise_on_all_ranks(const std::vector<crushable::FaceTriangle> &t,
+                                                                          const crushable::CoverageGrid &grid)
+{
+  std::vector<unsigned char> mine, all;
+  crushable::rasterise(t, grid, mine);
+  all.resize(mine.size());
+  MPI_Allreduce(mine.data(), all.data(), static_cast<int>(mine.size()), MPI_UNSIGNED_CHAR, MPI_MAX, world);
+  return all;
 }

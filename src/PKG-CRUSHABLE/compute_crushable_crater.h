@@ -14,6 +14,12 @@ ComputeStyle(crushable/crater,ComputeCrushableCrater);
 #include "compute.h"
 
 #include <string>
+#include <vector>
+
+namespace crushable {
+struct FaceTriangle;
+struct CoverageGrid;
+}    // namespace crushable
 
 namespace LAMMPS_NS {
 
@@ -25,6 +31,9 @@ class ComputeCrushableCrater : public Compute {
   void compute_vector() override;
 
  private:
+  // the cells' cover of the triangles of every rank (each cell the strongest)
+  std::vector<unsigned char> rasterise_on_all_ranks(const std::vector<crushable::FaceTriangle> &,
+                                                    const crushable::CoverageGrid &);
   std::string fix_id, face_group;
   class FixCrushableTet *elements;
   int face_bit;

@@ -313,7 +313,7 @@ TEST_F(Fragments, HoleOfAnErodedFaceOnOneAndAllRanks)
     for (const auto &line : box_under_tension("1e-12")) l->input->one(line);
     l->input->one("run 2 post no");
     std::vector<double> r;
-    for (const std::string v : {"c_crater[3]", "c_crater[4]", "c_half[3]", "count(crushable_elements)"}) {
+    for (const std::string v : {"c_crater[3]", "c_crater[4]", "c_half[3]", "count(crushable_elements)", "c_crater[6]"}) {
       l->input->one("variable q equal " + v);
       r.push_back(l->input->variable->compute_equal("v_q"));
     }
@@ -327,7 +327,31 @@ TEST_F(Fragments, HoleOfAnErodedFaceOnOneAndAllRanks)
     EXPECT_NEAR((*r)[0], face, 1e-9 * face);
     EXPECT_NEAR((*r)[1], face, 1e-9 * face) << "the crater includes the hole";
     EXPECT_NEAR((*r)[2], 2.0 * face, 1e-9 * face);
+    EXPECT_NEAR((*r)[4], face, 1e-9 * face) << "nothing left: the see-through hole is the whole shadow";
   }
+}
+
+// Only the elements near the face erode (stretched along x beyond x = 0.015; those behind stand
+// still): the face is open, but the elements behind it still cover its shadow, so nothing is seen
+// through the box (value 6), until they erode too.
+TEST_F(Fragments, SeeThroughHoleNeedsEveryLayerGone)
+{
+  for (const auto &l : box_under_tension("0.05")) command(l);
+  EXPECT_EQ(equal_variable("c_crater[6]"), 0.0);
+  command("variable vx atom 2.0e6*(x-0.015)*(x>0.015)");
+  command("velocity crushable_nodes set v_vx 0 0");
+  command("run 20 post no");
+  const double face = 1e-4;
+  ASSERT_GT(equal_variable("count(crushable_elements)"), 0.0);
+  EXPECT_GT(equal_variable("c_crater[3]"), 0.5 * face) << "the face's elements should have eroded";
+  EXPECT_EQ(equal_variable("c_crater[6]"), 0.0) << "the elements behind the face hide the hole";
+  EXPECT_EQ(equal_variable("c_crater[5]"), 0.0);
+  command("variable vx atom 2.0e6*(x-0.01)");
+  command("velocity crushable_nodes set v_vx 0 0");
+  command("run 40 post no");
+  EXPECT_EQ(equal_variable("count(crushable_elements)"), 0.0);
+  EXPECT_NEAR(equal_variable("c_crater[6]"), face, 1e-9 * face) << "all gone: seen through everywhere";
+  EXPECT_NEAR(equal_variable("c_crater[5]"), 2.0 * std::sqrt(face / M_PI), 1e-9);
 }
 
 TEST_F(Fragments, CraterErrorsAreNamed)
