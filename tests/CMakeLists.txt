@@ -158,24 +158,33 @@ crushable_example(perforation perforation/perforation.geo perforation/in.perfora
 crushable_example(crushing crushing/crushing.geo crushing/in.crushing crushing_run.msh
   "crushing ci at [0-9]+ us: .*sphere at [-0-9.]+ m/s.*Fig. 13 mass 2.0e-02 - 1.3e\\+00 kg: [0-9.]+"
   -var t_end 1000 -var tag ci)
-# the same two scenes with damage crack_band (doc/damage_laws.md)
-crushable_example(perforation_crack_band perforation/perforation.geo perforation/in.perforation perforation_run_cb.msh
+# the same two scenes with the paper's damage law, eq. (21) (doc/damage_laws.md)
+crushable_example(perforation_paper perforation/perforation.geo perforation/in.perforation perforation_run_paper.msh
   "Table 3: V_R [0-9.]+ m/s.*energetic mass fractions in the bins: by mass 1.0000, by speed 1.0000"
-  -var t_end 45 -var tag ci -var concrete SAC7_crack_band.crushable)
-crushable_example(crushing_crack_band crushing/crushing.geo crushing/in.crushing crushing_run_cb.msh
+  -var t_end 45 -var tag ci -var concrete SAC7.crushable)
+crushable_example(crushing_paper crushing/crushing.geo crushing/in.crushing crushing_run_paper.msh
   "crushing ci at [0-9]+ us: .*sphere at [-0-9.]+ m/s.*Fig. 13 mass 2.0e-02 - 1.3e\\+00 kg: [0-9.]+"
-  -var t_end 1000 -var tag ci -var concrete SAC7_crack_band.crushable)
-# damage paper gives the small perforation's reference row to its printed digits (one rank, 150 us;
-# log.reference.perforation_small.np1): the second law changed nothing of the paper's; and the
-# verdict lines say so
-add_test(NAME example_perforation_paper_reference_row
+  -var t_end 1000 -var tag ci -var concrete SAC7.crushable)
+# each damage law gives the small perforation's reference row to its printed digits (one rank,
+# 150 us; log.reference.perforation_small.np1 for crack_band, the default), and the verdict lines
+# say so: a change that moves either law's numbers shows here
+add_test(NAME example_perforation_reference_row
          COMMAND ${CMAKE_BINARY_DIR}/bin/lmp -in ${EXAMPLES}/perforation/in.perforation -var mesh perforation_run.msh
                  -var tag reference -log none -echo none
+         WORKING_DIRECTORY ${TEST_BINARY_DATA})
+set_tests_properties(example_perforation_reference_row PROPERTIES
+  FIXTURES_REQUIRED mesh_perforation
+  ENVIRONMENT "OMP_NUM_THREADS=1"
+  PASS_REGULAR_EXPRESSION "Table 3: V_R 637\\.3 m/s \\| hole 29\\.6 mm \\| crater 89\\.9 mm \\| M_L 0\\.4262 kg \\| M 0\\.0524 kg.*result V_R: 637\\.3 m/s \\| experiment 854 \\| -25\\.4% \\| as known for the small mesh with damage crack_band.*result M_L: 0\\.4262 kg .* as known for the small mesh with damage crack_band"
+  FAIL_REGULAR_EXPRESSION "CHECK FAILED|ERROR")
+add_test(NAME example_perforation_paper_reference_row
+         COMMAND ${CMAKE_BINARY_DIR}/bin/lmp -in ${EXAMPLES}/perforation/in.perforation -var mesh perforation_run.msh
+                 -var tag reference_paper -var concrete SAC7.crushable -log none -echo none
          WORKING_DIRECTORY ${TEST_BINARY_DATA})
 set_tests_properties(example_perforation_paper_reference_row PROPERTIES
   FIXTURES_REQUIRED mesh_perforation
   ENVIRONMENT "OMP_NUM_THREADS=1"
-  PASS_REGULAR_EXPRESSION "Table 3: V_R 625\\.8 m/s \\| hole 42\\.7 mm \\| crater 111\\.1 mm \\| M_L 0\\.6368 kg \\| M 0\\.0412 kg.*result V_R: 625\\.8 m/s \\| experiment 854 \\| -26\\.7% \\| as known for the small mesh with damage paper.*result M_L: 0\\.6368 kg .* as known for the small mesh with damage paper"
+  PASS_REGULAR_EXPRESSION "Table 3: V_R 625\\.8 m/s \\| hole 27\\.1 mm \\| crater 111\\.1 mm \\| M_L 0\\.6368 kg \\| M 0\\.0412 kg.*result V_R: 625\\.8 m/s \\| experiment 854 \\| -26\\.7% \\| as known for the small mesh with damage paper.*result M_L: 0\\.6368 kg .* as known for the small mesh with damage paper"
   FAIL_REGULAR_EXPRESSION "CHECK FAILED|ERROR")
 
 # Taylor test of 4340 steel at 208 m/s (Johnson and Cook 1983) on the 0.5 mm mesh: final length within
@@ -228,7 +237,7 @@ add_test(NAME template_post_processing
          WORKING_DIRECTORY ${TEST_BINARY_DATA})
 set_tests_properties(template_post_processing PROPERTIES FIXTURES_REQUIRED template_outputs)
 set_tests_properties(template_post_processing PROPERTIES
-  PASS_REGULAR_EXPRESSION "snapshot used: step [0-9]+, time 1\\.5[0-9]*e-05 s, [0-9]+ particle rows.*the last of 7 snapshots")
+  PASS_REGULAR_EXPRESSION "snapshot used: step [0-9]+, time 1\\.5[0-9]*e-05 s, [0-9]+ particle rows.*the last of 6 snapshots")
 
 # ---- the material figures (doc/materials.md): the script runs, and compaction dissipates (27) ----
 add_test(NAME material_figures
