@@ -126,7 +126,7 @@ void ComputeCrushableCrater::compute_vector()
   const auto conn = CrushableMesh::find_connectivity(lmp, false);
   const int elements_bit = group->bitmask[group->find(CrushableMesh::kElementsGroup)];
   double **x = atom->x;
-  std::vector<crushable::FaceTriangle> faces, body;    // the face's triangles; every element's
+  std::vector<crushable::FaceTriangle> faces, body;    // the face's; all four of every element's
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(atom->mask[i] & groupbit) || !(atom->mask[i] & elements_bit)) continue;
     int node[4];
