@@ -5,6 +5,28 @@
 
 #include <mpi.h>
 
+#include <cstdio>
+
+namespace {
+// On ranks other than 0 the default printer is silent; this one prints only what failed there,
+// with the rank, so that "a test failed on another rank" can be followed up.
+class OtherRankFailures : public ::testing::EmptyTestEventListener {
+ public:
+  explicit OtherRankFailures(int rank) : rank(rank) {}
+  void OnTestPartResult(const ::testing::TestPartResult &r) override
+  {
+    if (!r.failed()) return;
+    const auto *test = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::printf("[  FAILED  ] rank %d, %s.%s, %s:%d\n%s\n", rank, test ? test->test_suite_name() : "?",
+                test ? test->name() : "?", r.file_name() ? r.file_name() : "?", r.line_number(), r.summary());
+    std::fflush(stdout);
+  }
+
+ private:
+  int rank;
+};
+}    // namespace
+
 int main(int argc, char **argv)
 {
   MPI_Init(&argc, &argv);
@@ -14,6 +36,7 @@ int main(int argc, char **argv)
   if (me != 0) {
     auto &listeners = ::testing::UnitTest::GetInstance()->listeners();
     delete listeners.Release(listeners.default_result_printer());
+    listeners.Append(new OtherRankFailures(me));
   }
   int failed = RUN_ALL_TESTS() != 0 ? 1 : 0;
   int any_failed = 0;

@@ -320,7 +320,7 @@ TEST_F(Fragments, HoleOfAnErodedFaceOnOneAndAllRanks)
     delete l;
     return r;
   };
-  const auto [serial, all] = serial_and_all(run, 4);
+  const auto [serial, all] = serial_and_all(run, 5);
   const double face = 1e-4;
   EXPECT_EQ(serial[3], 0.0) << "elements left";
   for (const auto *r : {&serial, &all}) {
