@@ -112,6 +112,11 @@ class FixCrushableTet : public Fix {
   // conversion that changes a surface releases it)
   double &surface_contact_energy(int i) { return state[i][kSurfaceEnergy]; }
   static constexpr double kNewParticle = -1.0e300;
+  // node i on a body's surface, for the contact's 'bodies faces' (a node's state row holds no
+  // material): its penalty length (0: never on a surface yet) and its offset (<= 0, the depth at
+  // which its contact begins); its contact energy is surface_contact_energy(i)
+  double &node_contact_length(int i) { return state[i][kAltitude0]; }
+  double &node_contact_offset(int i) { return state[i][kContactRadius]; }
   // what to do when a material update cannot go on (element or particle)
   static constexpr const char *kMaterialFailureAdvice =
       "the point was driven out of its model's range: let crushed elements erode earlier (keywords erosion, "

@@ -99,11 +99,21 @@ void PairCrushableContact::allocate()
 
 void PairCrushableContact::settings(int narg, char **arg)
 {
-  if (narg != 1) error->all(FLERR, "pair_style crushable/contact needs one argument: the ID of a fix crushable/tet");
+  if (narg != 1 && narg != 3)
+    error->all(FLERR, "pair_style crushable/contact needs the ID of a fix crushable/tet, optionally followed by "
+                      "'bodies pinball' or 'bodies faces'");
   if (strcmp(update->unit_style, "si") != 0)
     error->all(FLERR, "pair_style crushable/contact requires 'units si' (the crushable package works in "
                       "SI units throughout); the input has 'units {}'", update->unit_style);
   fix_id = arg[0];
+  node_faces = false;
+  if (narg == 3) {
+    const std::string key = arg[1], value = arg[2];
+    if (key != "bodies" || (value != "pinball" && value != "faces"))
+      error->all(FLERR, "pair_style crushable/contact: unknown keyword '{} {}'; the only keyword is "
+                        "'bodies pinball' (the default) or 'bodies faces'", key, value);
+    node_faces = value == "faces";
+  }
 }
 
 // pair_coeff I J E*   (Pa): 1/E* = (1 - nu_1^2)/E_1 + (1 - nu_2^2)/E_2 of the two materials
@@ -172,6 +182,11 @@ int PairCrushableContact::body(int i) const
   return (atom->type[i] - 1) % nbodies;
 }
 
+bool PairCrushableContact::is_node(int i) const
+{
+  return (atom->type[i] - 1) / nbodies == 0;
+}
+
 int PairCrushableContact::element_type(int b) const
 {
   return nbodies + b + 1;
@@ -187,6 +202,8 @@ double PairCrushableContact::reach(int i, int j) const
 bool PairCrushableContact::in_contact_set(int i, int j) const
 {
   const int mi = atom->mask[i], mj = atom->mask[j];
+  // bodies faces: a surface node meets the other bodies' surface elements (their free faces)
+  if (is_node(i)) return node_faces && (mj & elements_bit) && (mj & surface_bit) && body(i) != body(j);
   if (!(mi & (elements_bit | particles_bit)) || !(mj & (elements_bit | particles_bit))) return false;
   if ((mi & particles_bit) && (mj & particles_bit)) return !(sph_active && body(i) == body(j));
   if (mi & particles_bit) return mj & (particles_bit | surface_bit);
@@ -323,6 +340,11 @@ void PairCrushableContact::update_surface_lists()
   is_target.assign(nall, 0);
   for (int i = 0; i < nall; ++i) {
     const int mask = atom->mask[i];
+    if (surface_node[i]) {    // bodies faces: a local surface node reaches its penalty length deep
+      is_query[i] = 1;
+      surface_reach[i] = elements->node_contact_length(i);
+      continue;
+    }
     if (!(atom->radius[i] > 0.0)) continue;
     const bool particle = mask & particles_bit, surface = (mask & elements_bit) && (mask & surface_bit);
     if (!particle && !surface) continue;
@@ -363,8 +385,8 @@ void PairCrushableContact::set_contact_radii()
       // as a surface element, a new particle i touched the other bodies' elements: those contacts
       // end (their energy is counted as released by the conversion; its contacts with particles
       // are counted from the particles' side, as a change of the body's surface)
-      if (new_i && particle_i && !particle_j && !fresh[j] && elements->release_radius(i) != FixCrushableTet::kNewParticle &&
-          body(i) != body(j))
+      if (!node_faces && new_i && particle_i && !particle_j && !fresh[j] &&
+          elements->release_radius(i) != FixCrushableTet::kNewParticle && body(i) != body(j))
         released += energy(i, j, elements->release_radius(i) + radius[j] - d);
       if (!in_contact_set(i, j)) continue;    // particles of one body with pair crushable/sph
       if (!particle_i && particle_j) continue;    // a particle meets the element's faces, not its pinball
@@ -470,7 +492,7 @@ void PairCrushableContact::find_surface_contacts(int ii)
     const int j = jlist[jj];
     if (!(atom->mask[j] & elements_bit) || !in_contact_set(i, j)) continue;    // j a particle now
     const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-    const double d2 = dx * dx + dy * dy + dz * dz, reach = atom->radius[i] + extent[j] + skin;
+    const double d2 = dx * dx + dy * dy + dz * dz, reach = query_reach(i) + extent[j] + skin;
     if (d2 >= reach * reach) continue;    // out of reach of its faces
     // no point of the element is nearer to c than its centroid's distance less its extent
     candidates.push_back({std::sqrt(d2) - extent[j], j});
@@ -512,10 +534,11 @@ void PairCrushableContact::find_surface_contacts(int ii)
 double PairCrushableContact::surface_energy_of(int ii) const
 {
   const int i = surface_lists.atom(ii);
+  const bool node = is_node(i);
   double u = 0.0;
   for (int b = 0; b < nbodies; ++b) {
     const SurfaceContact &sc = contacts[ii * nbodies + b];
-    u += surface_energy_at(i, b, sc.found, sc.s);
+    u += node ? node_energy_at(i, b, sc.found, sc.s) : surface_energy_at(i, b, sc.found, sc.s);
   }
   return u;
 }
@@ -539,19 +562,29 @@ void PairCrushableContact::conversions_done()
     fresh[i] = converted || exposed;
     if (exposed) extent[i] = element_extent(i);
   }
+  mark_surface_nodes();
   update_surface_lists();
   geometry_slot.assign(nall, -1);
   geometry.clear();
   contacts.resize(static_cast<std::size_t>(surface_lists.inum()) * nbodies);
   double released = 0.0;
+  // a node whose every element converted is on no surface now: its contact ends
+  if (node_faces)
+    for (int i = 0; i < atom->nlocal; ++i)
+      if (is_node(i) && !surface_node[i] && elements->surface_contact_energy(i) != 0.0) {
+        released += elements->surface_contact_energy(i);
+        elements->surface_contact_energy(i) = 0.0;
+      }
   for (int ii = 0; ii < surface_lists.inum(); ++ii) {
     const int i = surface_lists.atom(ii);
-    if (fresh[i]) continue;
+    if (fresh[i] || (is_node(i) && !surface_node[i])) continue;
     const int *jlist = surface_lists.neighbours(ii);
-    bool changed = false;
+    bool changed = fresh_node[i];
     for (int jj = 0; jj < surface_lists.count(ii) && !changed; ++jj) changed = fresh[jlist[jj]];
     if (!changed) continue;
     find_surface_contacts(ii);
+    // a node newly on the surface, or one that a newly exposed face holds, starts at its clearance
+    if (is_node(i)) settle_node_offset(ii, false, true);
     released += elements->surface_contact_energy(i) - surface_energy_of(ii);
   }
   elements->add_conversion_energy(released);
@@ -604,6 +637,155 @@ void PairCrushableContact::particle_on_surfaces(int ii, double *fi, double &dt_m
   elements->surface_contact_energy(i) = surface_energy_of(ii);
 }
 
+// ---- bodies faces: node on face ----
+// Each body's surface nodes against the other bodies' free faces (and so each body's faces against
+// the other's nodes: both sides are checked). A node n at signed distance s from a body's free
+// surface (core/free_surface_distance.h, negative inside) has the penalty energy
+// U = 1/2 E* l_n delta^2 at delta = o_n - s > 0, a layer of modulus E* about one element thick:
+// its compliance falls with the element size, so the contact converges to the bodies' own
+// (doc/pair_crushable_contact.rst). l_n is the cube root of the mean reference volume of the
+// node's surface elements when it first lies on a surface, fixed from then on, so that U depends
+// on positions only. o_n <= 0 is where its contact begins: a node newly on the surface, or one a
+// newly exposed face holds, starts at its clearance (no energy appears), and o_n follows the node
+// back up to 0 as it leaves.
+
+// The local nodes on a free face of their body (faces of surface elements, local or ghost, with no
+// element across them); a node on none before gets its penalty length (fresh_node).
+void PairCrushableContact::mark_surface_nodes()
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  surface_node.assign(nall, 0);
+  fresh_node.assign(nall, 0);
+  if (!node_faces) return;
+  std::vector<double> length_sum(nlocal, 0.0);
+  std::vector<int> faces_on(nlocal, 0);
+  for (int j = 0; j < nall; ++j) {
+    if (!(atom->mask[j] & elements_bit) || !(atom->mask[j] & surface_bit)) continue;
+    const int *tags = atom->iarray[nodes_index][j];
+    const int *across = atom->iarray[faces_index][j];
+    int node[4], missing = 0;
+    bool has_local = false;
+    for (int k = 0; k < 4; ++k) {
+      const int m = atom->map(tags[k]);
+      if (m < 0) {
+        missing = tags[k];
+        node[k] = -1;
+        continue;
+      }
+      node[k] = domain->closest_image(j, m);
+      has_local = has_local || node[k] < nlocal;
+    }
+    if (!has_local) continue;    // a ghost element at the edge of the ghost region
+    if (missing) {
+      missing_node = missing;    // compute() names it on every rank together
+      continue;
+    }
+    const double length = std::cbrt(elements->reference_volume(j));
+    for (int k = 0; k < 4; ++k) {
+      const int n = across[k] > 0 ? atom->map(across[k]) : -1;
+      if (across[k] > 0 && n < 0) {
+        missing_node = across[k];
+        continue;
+      }
+      if (n >= 0 && !(atom->mask[n] & particles_bit)) continue;    // an element across: not free
+      for (int m = 0; m < 4; ++m) {
+        if (m == k || node[m] >= nlocal) continue;
+        surface_node[node[m]] = 1;
+        length_sum[node[m]] += length;
+        faces_on[node[m]] += 1;
+      }
+    }
+  }
+  for (int i = 0; i < nlocal; ++i) {
+    if (!surface_node[i] || elements->node_contact_length(i) > 0.0) continue;
+    elements->node_contact_length(i) = length_sum[i] / faces_on[i];
+    elements->node_contact_offset(i) = 0.0;
+    fresh_node[i] = 1;
+  }
+}
+
+// How far carrier or node i reaches for faces: a particle its radius, a node its penalty length.
+double PairCrushableContact::query_reach(int i) const
+{
+  return is_node(i) ? elements->node_contact_length(i) : atom->radius[i];
+}
+
+// Node i's penalty energy on the surface of body b at signed distance s_ (if found); no contact
+// deeper than its penalty length (the faces within its lists' reach tell inside from outside only
+// that far).
+double PairCrushableContact::node_energy_at(int i, int b, bool found, double s_) const
+{
+  const double length = elements->node_contact_length(i);
+  if (!found || s_ < -length) return 0.0;
+  const double delta = elements->node_contact_offset(i) - s_;
+  if (!(delta > 0.0)) return 0.0;
+  return 0.5 * estar[atom->type[i]][element_type(b)] * length * delta * delta;
+}
+
+// Node ii's offset: a fresh node starts at its clearance (down to minus its length); with
+// only_fresh_elements (after conversions) a contact with a newly exposed face starts there too;
+// with relax, the offset follows a node that has left every contact back up to 0. Neither changes
+// the energy except through conversions_done's count.
+void PairCrushableContact::settle_node_offset(int ii, bool relax, bool only_fresh_elements)
+{
+  const int i = surface_lists.atom(ii);
+  const double length = elements->node_contact_length(i);
+  double &offset = elements->node_contact_offset(i);
+  double nearest = std::numeric_limits<double>::infinity(), fresh_nearest = nearest;
+  for (int b = 0; b < nbodies; ++b) {
+    const SurfaceContact &sc = contacts[ii * nbodies + b];
+    if (!sc.found || sc.s < -length) continue;
+    nearest = std::min(nearest, sc.s);
+    if (sc.fresh_element) fresh_nearest = std::min(fresh_nearest, sc.s);
+  }
+  if (fresh_node[i]) offset = std::max(-length, std::min(0.0, nearest));
+  else if (only_fresh_elements) offset = std::max(-length, std::min(offset, fresh_nearest));
+  else if (relax) offset = std::min(0.0, std::max(offset, nearest));
+}
+
+// Node ii against the free surface of each other body: the force on the node along the gradient
+// of s, the reactions on the nodes of the face holding the nearest point (momentum and energy
+// exact, as for particles).
+void PairCrushableContact::node_on_surfaces(int ii, double &dt_min, double &overlap, double &potential)
+{
+  double **v = atom->v, **f = atom->f;
+  const int i = surface_lists.atom(ii);
+  const double length = elements->node_contact_length(i), offset = elements->node_contact_offset(i);
+  const double skin = neighbor->skin;
+  for (int b = 0; b < nbodies; ++b) {
+    const SurfaceContact &sc = contacts[ii * nbodies + b];
+    if (!sc.found || sc.s < -length) continue;
+    const Eigen::Vector3d &n = sc.n;
+    const double *w = sc.w;
+    // closing fast, a node must not sink more than a quarter of its length within one step
+    if (sc.s - offset < skin) {
+      double approach = 0.0;
+      for (int d = 0; d < 3; ++d) {
+        double vq = 0.0;
+        for (int k = 0; k < 4; ++k) vq += w[k] * v[sc.node[k]][d];
+        approach += (v[i][d] - vq) * n[d];
+      }
+      if (approach < 0.0) dt_min = std::min(dt_min, 0.25 * length / -approach);
+    }
+    const double delta = offset - sc.s;
+    if (!(delta > 0.0)) continue;
+    const double stiffness = estar[atom->type[i]][element_type(b)] * length;
+    const double u = 0.5 * stiffness * delta * delta;
+    potential += u;
+    if (eflag_global) eng_vdwl += u;
+    const double fmag = stiffness * delta;
+    for (int d = 0; d < 3; ++d) {
+      const double fd = fmag * n[d];
+      f[i][d] += fd;
+      for (int k = 0; k < 4; ++k) f[sc.node[k]][d] -= w[k] * fd;
+    }
+    overlap = std::max(overlap, delta / length);
+    // the penalty as a spring on half the node's mass
+    if (atom->rmass[i] > 0.0) dt_min = std::min(dt_min, 2.0 * std::sqrt(0.5 * atom->rmass[i] / stiffness));
+  }
+  elements->surface_contact_energy(i) = surface_energy_of(ii);
+}
+
 void PairCrushableContact::compute(int eflag, int vflag)
 {
   const double start = MPI_Wtime();
@@ -613,6 +795,7 @@ void PairCrushableContact::compute(int eflag, int vflag)
   const int nall = atom->nlocal + atom->nghost;
   fresh.resize(nall);
   for (int i = 0; i < nall; ++i) fresh[i] = radius[i] == FixCrushableTet::kNewParticle;
+  mark_surface_nodes();
   update_lists();
   mask_at_forces.assign(atom->mask, atom->mask + nall);
   // the particles' surfaces, with each element's geometry found once
@@ -620,6 +803,10 @@ void PairCrushableContact::compute(int eflag, int vflag)
   geometry.clear();
   contacts.resize(static_cast<std::size_t>(surface_lists.inum()) * nbodies);
   for (int ii = 0; ii < surface_lists.inum(); ++ii) find_surface_contacts(ii);
+  // (a node stays in the lists until the next build after its last element converted)
+  if (node_faces)
+    for (int ii = 0; ii < surface_lists.inum(); ++ii)
+      if (surface_node[surface_lists.atom(ii)]) settle_node_offset(ii, update->setupflag == 0, false);
   if (update->setupflag == 0) {    // the radii change over steps, not at the set-up of a run
     set_contact_radii();
     gather_radii();
@@ -633,6 +820,7 @@ void PairCrushableContact::compute(int eflag, int vflag)
     const int i = lists.atom(ii);
     const int itype = atom->type[i];
     const bool particle_i = atom->mask[i] & particles_bit;
+    if (node_faces && !particle_i) continue;    // the bodies meet node on face (below)
     const int *jlist = lists.neighbours(ii);
     double fi[3] = {0.0, 0.0, 0.0};
     if (particle_i && surface_lists.list_of(i) >= 0)
@@ -674,6 +862,9 @@ void PairCrushableContact::compute(int eflag, int vflag)
     }
     if (fi[0] != 0.0 || fi[1] != 0.0 || fi[2] != 0.0) add_force(i, fi);
   }
+  if (node_faces)
+    for (int ii = 0; ii < surface_lists.inum(); ++ii)
+      if (surface_node[surface_lists.atom(ii)]) node_on_surfaces(ii, dt_min, overlap, potential);
   elements->report_contact_time_step(dt_min);
   elements->report_contact_overlap(overlap);
   elements->report_contact_energy(potential);

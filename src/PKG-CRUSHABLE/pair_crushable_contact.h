@@ -43,6 +43,11 @@ class PairCrushableContact : public Pair, public CrushableConversionListener {
  private:
   std::string fix_id;
   FixCrushableTet *elements;
+  // 'bodies faces': the bodies meet node on face (each body's surface nodes against the other
+  // bodies' free faces, a penalty layer that thins with the mesh) instead of pinball on pinball
+  bool node_faces = false;
+  std::vector<char> surface_node;  // local node on a free face of its body, this step (bodies faces)
+  std::vector<char> fresh_node;    // ... that was on none before (its offset starts at its clearance)
   double **estar;                  // effective modulus E* of each type pair (Pa)
   double rmax;                     // largest pinball radius (m)
   std::vector<double> radius;      // contact radius of every local+ghost carrier, this step
@@ -74,6 +79,13 @@ class PairCrushableContact : public Pair, public CrushableConversionListener {
   bool element_nodes(int j, int node[4], Eigen::Vector3d x[4], unsigned &free_faces);
   double surface_energy_at(int i, int b, bool found, double s) const;
   void particle_on_surfaces(int ii, double *fi, double &dt_min, double &overlap, double &potential);
+  // bodies faces: the surface nodes, their penalty lengths and offsets, their contacts
+  void mark_surface_nodes();
+  bool is_node(int i) const;    // node types 1 .. nbodies
+  double query_reach(int i) const;
+  double node_energy_at(int i, int b, bool found, double s) const;
+  void settle_node_offset(int ii, bool relax, bool only_fresh_elements);
+  void node_on_surfaces(int ii, double &dt_min, double &overlap, double &potential);
   // an element's nodes, their positions, its free faces
   struct ElementGeometry {
     bool ok;

@@ -69,6 +69,8 @@ class ContactErosion : public CrushableLammpsTest {
   {
     for (const auto &l : lines) command(l);
   }
+  // tungsten at 1000 m/s through 4 mm of SAC-7, with pair crushable/contact's 'bodies' choice
+  void perforate_thin_plate(const std::string &bodies);
 };
 
 TEST_F(ContactErosion, ConversionConservesMassAndMomentum)
@@ -259,7 +261,7 @@ TEST_F(ContactErosion, ElasticSphereOnPlateFollowsHertz)
   EXPECT_LT(std::fabs(equal_variable("c_e[4]")), 5e-3);
 }
 
-TEST_F(ContactErosion, ProjectileThroughThinConcretePlate)
+void ContactErosion::perforate_thin_plate(const std::string &bodies)
 {
   // tungsten sphere (r = 2.5 mm) at 1000 m/s into a 4 mm SAC-7 plate: contact, erosion and particles
   // (SPH within a body; the particles against the bodies' faces, pinballs between the bodies)
@@ -270,7 +272,7 @@ TEST_F(ContactErosion, ProjectileThroughThinConcretePlate)
   run_lines(set_up(kProjectilePlate, 0.006));
   command("fix tet crushable_elements crushable/tet material plate " + kSAC7 + " material ball " + kTungsten +
           " dt/safety 0.5");
-  command("pair_style hybrid/overlay crushable/contact tet crushable/sph tet correction no");
+  command("pair_style hybrid/overlay crushable/contact tet bodies " + bodies + " crushable/sph tet correction no");
   command("pair_coeff * * crushable/contact 40e9");
   command("pair_coeff * * crushable/sph");
   command("neighbor 0.0002 bin");
@@ -296,19 +298,32 @@ TEST_F(ContactErosion, ProjectileThroughThinConcretePlate)
   EXPECT_LT(vx, 1000.0);
   EXPECT_GT(vx, 500.0);
   EXPECT_GT(equal_variable("f_tet[10]"), 100.0) << "too few particles";
-  // the counters grew: the sphere's and the plate's pinballs met, particles met faces, and SPH
-  // pairs were summed, in measurable time
+  // the counters grew: the sphere's and the plate's pinballs met (with 'bodies pinball'), particles
+  // met faces, and SPH pairs were summed, in measurable time
   for (const char *c : {"c_contact[1]", "c_contact[2]", "c_contact[3]", "c_sph[1]", "c_sph[2]"})
-    EXPECT_GT(equal_variable(c), 0.0) << c;
+    if (bodies == "pinball" || std::string(c) != "c_contact[2]") EXPECT_GT(equal_variable(c), 0.0) << c;
   std::printf("[ perforate] contact %.3f s for %.0f pinball pairs and %.0f face tests; SPH %.3f s for %.0f pairs\n",
               equal_variable("c_contact[1]"), equal_variable("c_contact[2]"), equal_variable("c_contact[3]"),
               equal_variable("c_sph[1]"), equal_variable("c_sph[2]"));
   EXPECT_NEAR(equal_variable("v_mtot"), m0, 1e-13 * m0);
   EXPECT_NEAR(equal_variable("v_px"), px0, 1e-12 * px0);
   const double balance = equal_variable("c_e[4]");
-  std::printf("[ perforate] %g particles, ball at %.1f m/s, balance error %.2e, removed by conversions %.3f J, "
-              "largest overlap %.3f r\n", equal_variable("f_tet[10]"), vx, balance, equal_variable("c_e[10]"), overlap);
+  std::printf("[ perforate] bodies %s: %g particles, ball at %.1f m/s, balance error %.2e, removed by conversions %.3f J, "
+              "largest overlap %.3f r\n", bodies.c_str(), equal_variable("f_tet[10]"), vx, balance, equal_variable("c_e[10]"), overlap);
   EXPECT_LT(std::fabs(balance), 1e-3);
+}
+
+TEST_F(ContactErosion, ProjectileThroughThinConcretePlate)
+{
+  perforate_thin_plate("pinball");
+}
+
+TEST_F(ContactErosion, ProjectileThroughThinConcretePlateNodeOnFace)
+{
+  // the bodies meet node on face; the nodes of converted elements leave the contact with their
+  // energy counted (a node whose last element converted kept pressing on the sphere until it was
+  // deleted, and the balance lost 1.6e-3), and a face exposed under a node starts at its clearance
+  perforate_thin_plate("faces");
 }
 
 // An affine velocity v = A (x - c) on a steel cube; erosion 'now' turns every element into a particle
