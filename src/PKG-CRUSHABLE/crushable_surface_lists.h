@@ -22,11 +22,12 @@ class LAMMPS;
 class CrushableSurfaceLists : public CrushableAtomLists {
  public:
   // Atoms with reach[i] >= 0 are points; query[i]: a local one gets a list; target[i]: it may be in
-  // the lists, j listed for i when |x_i - x_j| <= reach_i + reach_j + skin. All have nlocal + nghost
-  // entries. A listed atom must not ask for a larger reach than it was listed with, nor stop being
-  // a target, before LAMMPS reneighbours (that rebuilds).
+  // the lists, j listed for i when |x_i - x_j| <= reach_i + reach_j + skin, unless
+  // apart[i] == apart[j] >= 0 (a node is not listed with its own body's elements). All have
+  // nlocal + nghost entries. A listed atom must not ask for a larger reach than it was listed with,
+  // nor become a target, before LAMMPS reneighbours (that rebuilds).
   void update(LAMMPS *lmp, const std::vector<double> &reach, const std::vector<char> &query,
-              const std::vector<char> &target);
+              const std::vector<char> &target, const std::vector<int> &apart);
   void invalidate() { built_at = -1; }
   bool stale(LAMMPS *lmp) const;
   double listed_reach(int i) const { return i < static_cast<int>(listed.size()) && listed[i] ? r[listed[i] - 1] : -1.0; }
@@ -40,9 +41,10 @@ class CrushableSurfaceLists : public CrushableAtomLists {
   std::vector<Eigen::Vector3d> x;
   std::vector<double> r;
   std::vector<char> owned, is_query, is_target;
+  std::vector<int> group;    // apart of each listed point
   crushable::NeighbourSearch search;
   void build(LAMMPS *lmp, const std::vector<double> &reach, const std::vector<char> &query,
-             const std::vector<char> &target);
+             const std::vector<char> &target, const std::vector<int> &apart);
   void gather_positions(LAMMPS *lmp);
   void make_atom_lists(int nall);
 };

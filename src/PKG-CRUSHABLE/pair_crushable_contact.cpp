@@ -99,7 +99,7 @@ void PairCrushableContact::allocate()
 
 void PairCrushableContact::settings(int narg, char **arg)
 {
-  if (narg != 1 && narg != 3)
+  if (narg < 1)
     error->all(FLERR, "pair_style crushable/contact needs the ID of a fix crushable/tet, optionally followed by "
                       "'bodies pinball' or 'bodies faces'");
   if (strcmp(update->unit_style, "si") != 0)
@@ -107,12 +107,14 @@ void PairCrushableContact::settings(int narg, char **arg)
                       "SI units throughout); the input has 'units {}'", update->unit_style);
   fix_id = arg[0];
   node_faces = false;
-  if (narg == 3) {
-    const std::string key = arg[1], value = arg[2];
-    if (key != "bodies" || (value != "pinball" && value != "faces"))
+  for (int iarg = 1; iarg < narg; iarg += 2) {
+    const std::string key = arg[iarg];
+    const std::string value = iarg + 1 < narg ? arg[iarg + 1] : "";
+    if (key == "bodies" && (value == "pinball" || value == "faces"))
+      node_faces = value == "faces";
+    else
       error->all(FLERR, "pair_style crushable/contact: unknown keyword '{} {}'; the only keyword is "
                         "'bodies pinball' (the default) or 'bodies faces'", key, value);
-    node_faces = value == "faces";
   }
 }
 
@@ -338,11 +340,14 @@ void PairCrushableContact::update_surface_lists()
   surface_reach.assign(nall, -1.0);
   is_query.assign(nall, 0);
   is_target.assign(nall, 0);
+  // a node meets only the other bodies' faces; a particle every body's, its own too
+  surface_group.assign(nall, -1);
   for (int i = 0; i < nall; ++i) {
     const int mask = atom->mask[i];
     if (surface_node[i]) {    // bodies faces: a local surface node reaches its penalty length deep
       is_query[i] = 1;
       surface_reach[i] = elements->node_contact_length(i);
+      surface_group[i] = body(i);
       continue;
     }
     if (!(atom->radius[i] > 0.0)) continue;
@@ -350,12 +355,13 @@ void PairCrushableContact::update_surface_lists()
     if (!particle && !surface) continue;
     is_query[i] = particle;
     is_target[i] = surface;
+    if (surface) surface_group[i] = body(i);
     const double listed = renumbered ? -1.0 : surface_lists.listed_reach(i);
     double want = atom->radius[i];
     if (is_target[i]) want = std::max(want, extent[i] + skin);
     surface_reach[i] = want <= listed || (is_target[i] && extent[i] <= listed) ? std::max(listed, atom->radius[i]) : want;
   }
-  surface_lists.update(lmp, surface_reach, is_query, is_target);
+  surface_lists.update(lmp, surface_reach, is_query, is_target, surface_group);
 }
 
 // Contact radii of particles and surface elements: a new one (a new particle, a newly exposed

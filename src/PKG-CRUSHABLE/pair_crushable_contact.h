@@ -62,6 +62,7 @@ class PairCrushableContact : public Pair, public CrushableConversionListener {
   CrushableSurfaceLists surface_lists;          // particles against surface elements
   std::vector<double> surface_reach;            // their reaches, for those lists
   std::vector<char> is_query, is_target;
+  std::vector<int> surface_group;               // nodes and surface elements: their bodies (-1: particles)
   // pvector (compute pair crushable/contact), cumulative on this rank: seconds in compute(),
   // pinball pairs examined, particle - element face tests
   enum Counter { kSeconds, kPinballPairs, kFaceTests, kCounters };

@@ -171,13 +171,15 @@ TEST(NeighbourSearch, BipartiteListsMatchAllPairs)
     query[p] = !is_target || u(rng) < 0.05;
   }
   const double skin = 5e-4;
-  auto expect_bipartite = [&](const crushable::NeighbourSearch &search, int np, double cut_skin) {
+  auto expect_bipartite = [&](const crushable::NeighbourSearch &search, int np, double cut_skin,
+                              const std::vector<int> *apart = nullptr) {
     std::size_t total = 0;
     for (int p = 0; p < np; ++p) {
       std::set<int> expected;
       for (int q = 0; q < np; ++q) {
         const double cut = c.reach[p] + c.reach[q] + cut_skin;
-        if (q != p && query[p] && c.owned[p] && target[q] && (c.x[p] - c.x[q]).squaredNorm() <= cut * cut)
+        const bool same = apart && (*apart)[p] >= 0 && (*apart)[p] == (*apart)[q];
+        if (q != p && !same && query[p] && c.owned[p] && target[q] && (c.x[p] - c.x[q]).squaredNorm() <= cut * cut)
           expected.insert(q);
       }
       const int *list = search.neighbours(p);
@@ -207,6 +209,18 @@ TEST(NeighbourSearch, BipartiteListsMatchAllPairs)
   search.add_bipartite(c.x, c.reach, c.owned, query, target, skin, first, became);
   // the new pairs are those within the skin given to the extension (the same here)
   expect_bipartite(search, n, skin);
+
+  // groups kept apart (a node is not listed with its own body's elements; -1 meets every group),
+  // in a build and in an extension
+  std::vector<int> group(n);
+  for (int p = 0; p < n; ++p) group[p] = static_cast<int>(3.0 * u(rng)) - 1;
+  std::vector<int> first_groups(group.begin(), group.begin() + first);
+  crushable::NeighbourSearch apart;
+  for (int p : became) q[p] = 1;
+  apart.build_bipartite(x, reach, owned, q, t, skin, &first_groups);
+  expect_bipartite(apart, first, skin, &group);
+  apart.add_bipartite(c.x, c.reach, c.owned, query, target, skin, first, {}, &group);
+  expect_bipartite(apart, n, skin, &group);
 }
 
 // Half lists (Sides::once) on two "ranks" that each own half of a cloud and see the other half as

@@ -1,7 +1,9 @@
 // A steel sphere (radius 5 mm) a gap above a steel plate (30 x 30 x 8 mm), for the contact tests:
-// meshed fine near the contact point. gmsh -3 -setnumber h_fine 0.0005 sphere_on_plate.geo
+// meshed h_fine within fine_radius of the contact point, growing to h_coarse at 2 r.
+// gmsh -3 -setnumber h_fine 0.0005 sphere_on_plate.geo
 SetFactory("OpenCASCADE");
-DefineConstant[ h_fine = 0.0006, h_coarse = 0.003, gap = 0.0003, r = 0.005, t = 0.008, w = 0.03 ];
+DefineConstant[ h_fine = 0.0006, h_coarse = 0.003, gap = 0.0003, r = 0.005, t = 0.008, w = 0.03,
+                fine_radius = 0.002 ];
 
 Box(1) = {-w / 2, -w / 2, -t, w, w, t};
 Sphere(2) = {0, 0, r + gap, r};
@@ -18,7 +20,7 @@ Field[2] = Threshold;
 Field[2].InField = 1;
 Field[2].SizeMin = h_fine;
 Field[2].SizeMax = h_coarse;
-Field[2].DistMin = 0.4 * r;
+Field[2].DistMin = fine_radius;
 Field[2].DistMax = 2 * r;
 Background Field = 2;
 Mesh.MeshSizeExtendFromBoundary = 0;

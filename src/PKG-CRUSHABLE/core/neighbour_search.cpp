@@ -229,9 +229,9 @@ void NeighbourSearch::add(const std::vector<Eigen::Vector3d> &x, const std::vect
 
 void NeighbourSearch::build_bipartite(const std::vector<Eigen::Vector3d> &x, const std::vector<double> &reach,
                                       const std::vector<char> &owned, const std::vector<char> &query,
-                                      const std::vector<char> &target, double skin)
+                                      const std::vector<char> &target, double skin, const std::vector<int> *apart)
 {
-  check(x, reach, owned, skin);
+  check(x, reach, owned, skin, apart);
   if (query.size() != x.size() || target.size() != x.size())
     throw std::invalid_argument("neighbour search: query or target flags differ in size from the positions");
   const int np = static_cast<int>(x.size());
@@ -245,7 +245,7 @@ void NeighbourSearch::build_bipartite(const std::vector<Eigen::Vector3d> &x, con
       if (level.points.empty()) continue;
       level.for_each_near(x[p], reach[p] + level.rmax + skin, [&](int q) {
         const double cut = reach[p] + reach[q] + skin;
-        if (q != p && (x[p] - x[q]).squaredNorm() <= cut * cut) found.emplace_back(p, q);
+        if (q != p && !same_group(apart, p, q) && (x[p] - x[q]).squaredNorm() <= cut * cut) found.emplace_back(p, q);
       });
     }
   }
@@ -257,9 +257,9 @@ void NeighbourSearch::build_bipartite(const std::vector<Eigen::Vector3d> &x, con
 void NeighbourSearch::add_bipartite(const std::vector<Eigen::Vector3d> &x, const std::vector<double> &reach,
                                     const std::vector<char> &owned, const std::vector<char> &query,
                                     const std::vector<char> &target, double skin, int first_new,
-                                    const std::vector<int> &became_queries)
+                                    const std::vector<int> &became_queries, const std::vector<int> *apart)
 {
-  check(x, reach, owned, skin);
+  check(x, reach, owned, skin, apart);
   const int np = static_cast<int>(x.size());
   if (first_new != points() || first_new > np || query.size() != x.size() || target.size() != x.size())
     throw std::invalid_argument("neighbour search: the points to add do not follow the listed ones");
@@ -274,7 +274,7 @@ void NeighbourSearch::add_bipartite(const std::vector<Eigen::Vector3d> &x, const
   for (int p = 0; p < np; ++p) {
     if (!scanned[p]) continue;
     for (int q = 0; q < np; ++q) {
-      if (q == p || !in_range(p, q)) continue;
+      if (q == p || same_group(apart, p, q) || !in_range(p, q)) continue;
       if (query[p] && owned[p] && target[q]) found.emplace_back(p, q);
       // an old query that the new target p joins (a scanned q finds that pair itself)
       if (p >= first_new && target[p] && query[q] && owned[q] && !scanned[q]) found.emplace_back(q, p);

@@ -37,17 +37,18 @@ class NeighbourSearch {
            const std::vector<char> &owned, double skin, int first_new, Sides sides = Sides::both,
            const std::vector<int> *apart = nullptr);
   // Bipartite lists: for each owned query point (query[p] != 0), the target points (target[q] != 0)
-  // within range, and nothing else (a point may be both: not its own neighbour). Queries that are
-  // not targets are never scanned for, so only the targets are binned.
+  // within range, except those of its own group of `apart` (as in build), and nothing else (a
+  // point may be both: not its own neighbour). Queries that are not targets are never scanned
+  // for, so only the targets are binned.
   void build_bipartite(const std::vector<Eigen::Vector3d> &x, const std::vector<double> &reach,
                        const std::vector<char> &owned, const std::vector<char> &query,
-                       const std::vector<char> &target, double skin);
+                       const std::vector<char> &target, double skin, const std::vector<int> *apart = nullptr);
   // Points first_new .. x.size()-1 joined since the last bipartite build, and the earlier points
   // `became_queries` turned into queries: their pairs are added, by a direct scan.
   void add_bipartite(const std::vector<Eigen::Vector3d> &x, const std::vector<double> &reach,
                      const std::vector<char> &owned, const std::vector<char> &query,
                      const std::vector<char> &target, double skin, int first_new,
-                     const std::vector<int> &became_queries);
+                     const std::vector<int> &became_queries, const std::vector<int> *apart = nullptr);
   int points() const { return static_cast<int>(offsets.size()) - 1; }
   int count(int p) const { return offsets[p + 1] - offsets[p]; }
   const int *neighbours(int p) const { return neighbour.data() + offsets[p]; }
