@@ -113,6 +113,12 @@ add_test(NAME fragments_tool
          COMMAND ${CRUSHABLE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_fragments_tool.py
                  ${PROJECT_SOURCE_DIR}/scripts/crushable-fragments ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(fragments_tool PROPERTIES FIXTURES_REQUIRED lammps_outputs)
+# node-on-face contact against Hertz at two contact meshes: the finer is no farther from Hertz
+add_test(NAME contact_hertz_convergence
+         COMMAND ${CRUSHABLE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/contact_hertz_convergence.py
+                 ${CMAKE_BINARY_DIR}/bin/lmp ${GMSH_PROGRAM} ${TEST_DATA}/sphere_on_plate.geo
+                 ${PROJECT_SOURCE_DIR}/bench/contact_hertz/in.hertz ${CMAKE_CURRENT_BINARY_DIR}/contact_hertz)
+set_tests_properties(contact_hertz_convergence PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 set_tests_properties(lammps_serial PROPERTIES FIXTURES_SETUP lammps_outputs)
 set_tests_properties(lammps_serial lammps_mpi2 PROPERTIES
   FIXTURES_REQUIRED gmsh_meshes
