@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Pinball contact against Hertz as the contact mesh is refined: an elastic steel sphere on a rigid
-# block at 5 m/s from 0.15 mm above it, elements of 0.6, 0.3 and 0.15 mm at the contact, penalty
-# 10 E* (and 1 E* on the two coarser meshes). About 20 minutes on one core. usage: bench/contact_hertz/run.sh [build-dir]
+# Contact against Hertz as the contact mesh is refined: an elastic steel sphere on a rigid block at
+# 5 m/s from 0.15 mm above it, elements of 0.4, 0.2 and 0.1 mm within 1.2 mm of the contact point,
+# the bodies meeting pinball on pinball (the default) and node on face ('bodies faces'), penalty
+# 10 E* (and 1 E* on the two coarser meshes). About 90 minutes on one core.
+# usage: bench/contact_hertz/run.sh [build-dir]
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 source "$here/../common.sh"
@@ -11,11 +13,18 @@ repo=$(cd "$here/../.." && pwd)
 # pressure here is 11 GPa)
 sed 's/^A  .*/A           1e6       MPa        raised out of reach: an elastic sphere for the contact study/' \
   "$repo/potentials/steel_4340.crushable" > steel_elastic.crushable
-for h in 0.0006 0.0003 0.00015; do
-  gmsh -3 "$repo/tests/data/sphere_on_plate.geo" -setnumber h_fine $h -setnumber gap 0.00015 -o "hertz_$h.msh" -v 2
-  "$build/bin/lmp" -in "$here/in.hertz" -var mesh "hertz_$h.msh" -log "log.hertz_${h}_k10" -screen none
+for h in 0.0004 0.0002 0.0001; do
+  gmsh -3 "$repo/tests/data/sphere_on_plate.geo" -setnumber h_fine $h -setnumber fine_radius 0.0012 \
+    -setnumber gap 0.00015 -o "hertz_$h.msh" -v 2
+  for bodies in pinball faces; do
+    "$build/bin/lmp" -in "$here/in.hertz" -var mesh "hertz_$h.msh" -var bodies $bodies \
+      -log "log.hertz_${h}_${bodies}_k10" -screen none
+  done
 done
-for h in 0.0006 0.0003; do
-  "$build/bin/lmp" -in "$here/in.hertz" -var mesh "hertz_$h.msh" -var k 1 -log "log.hertz_${h}_k1" -screen none
+for h in 0.0004 0.0002; do
+  for bodies in pinball faces; do
+    "$build/bin/lmp" -in "$here/in.hertz" -var mesh "hertz_$h.msh" -var bodies $bodies -var k 1 \
+      -log "log.hertz_${h}_${bodies}_k1" -screen none
+  done
 done
 $python "$here/collect.py" log.hertz_*
