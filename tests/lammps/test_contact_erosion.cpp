@@ -454,7 +454,9 @@ TEST_F(ContactErosion, SetUpErrorsAreNamed)
                "erosion strain must be > 0 or 'none'");
   expect_error("fix bad crushable_elements crushable/tet material block " + kSteel + " erosion/altitude 1.5",
                "erosion/altitude must be in \\[0, 1\\)");
-  expect_error("pair_style crushable/contact", "needs one argument: the ID of a fix crushable/tet");
+  expect_error("pair_style crushable/contact", "needs the ID of a fix crushable/tet");
+  expect_error("pair_style crushable/contact tet bodies spheres", "unknown keyword 'bodies spheres'");
+  expect_error("pair_style crushable/contact tet bodies", "unknown keyword 'bodies '");
   command("pair_style crushable/contact nothere");
   expect_error("pair_coeff * * -1", "E\\* must be > 0 Pa");
   command("pair_coeff * * 1e9");
