@@ -302,6 +302,9 @@ void ContactErosion::perforate_thin_plate(const std::string &bodies)
   // met faces, and SPH pairs were summed, in measurable time
   for (const char *c : {"c_contact[1]", "c_contact[2]", "c_contact[3]", "c_sph[1]", "c_sph[2]"})
     if (bodies == "pinball" || std::string(c) != "c_contact[2]") EXPECT_GT(equal_variable(c), 0.0) << c;
+  // node on face: no pinball pair of the bodies' elements, and the particles meet no particle of
+  // the other body here
+  if (bodies == "faces") EXPECT_EQ(equal_variable("c_contact[2]"), 0.0);
   std::printf("[ perforate] contact %.3f s for %.0f pinball pairs and %.0f face tests; SPH %.3f s for %.0f pairs\n",
               equal_variable("c_contact[1]"), equal_variable("c_contact[2]"), equal_variable("c_contact[3]"),
               equal_variable("c_sph[1]"), equal_variable("c_sph[2]"));
