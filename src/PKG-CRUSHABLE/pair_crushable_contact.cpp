@@ -596,13 +596,27 @@ void PairCrushableContact::conversions_done()
   elements->add_conversion_energy(released);
 }
 
+// Speed of atom i along the normal of its contact sc, relative to the nearest point of the face
+// (its nodes' velocities by that point's weights); negative when closing.
+double PairCrushableContact::normal_speed(int i, const SurfaceContact &sc) const
+{
+  double **v = atom->v;
+  double speed = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    double vq = 0.0;
+    for (int k = 0; k < 4; ++k) vq += sc.w[k] * v[sc.node[k]][d];
+    speed += (v[i][d] - vq) * sc.n[d];
+  }
+  return speed;
+}
+
 // Particle i against the free surface of each body: one contact per body, at the nearest point of
 // its surface (a particle over an edge or a corner of two faces feels one surface, not two). The
 // force on i goes to fi, the reactions straight onto the nodes of the face holding that point.
 void PairCrushableContact::particle_on_surfaces(int ii, double *fi, double &dt_min, double &overlap,
                                                 double &potential)
 {
-  double **v = atom->v, **f = atom->f;
+  double **f = atom->f;
   const int i = surface_lists.atom(ii);
   const double skin = neighbor->skin;
   for (int b = 0; b < nbodies; ++b) {
@@ -616,12 +630,7 @@ void PairCrushableContact::particle_on_surfaces(int ii, double *fi, double &dt_m
     // a pair closing fast must not overlap deeply within one step: the step lets the centre
     // approach the surface by at most a quarter of the particle's radius
     if (s_ - radius[i] < skin) {
-      double approach = 0.0;
-      for (int d = 0; d < 3; ++d) {
-        double vq = 0.0;
-        for (int k = 0; k < 4; ++k) vq += w[k] * v[sc.node[k]][d];
-        approach += (v[i][d] - vq) * n[d];
-      }
+      const double approach = normal_speed(i, sc);
       if (approach < 0.0) dt_min = std::min(dt_min, 0.25 * atom->radius[i] / -approach);
     }
     if (!(u > 0.0)) continue;
@@ -754,7 +763,7 @@ void PairCrushableContact::settle_node_offset(int ii, bool relax, bool only_fres
 // exact, as for particles).
 void PairCrushableContact::node_on_surfaces(int ii, double &dt_min, double &overlap, double &potential)
 {
-  double **v = atom->v, **f = atom->f;
+  double **f = atom->f;
   const int i = surface_lists.atom(ii);
   const double length = elements->node_contact_length(i), offset = elements->node_contact_offset(i);
   const double skin = neighbor->skin;
@@ -765,12 +774,7 @@ void PairCrushableContact::node_on_surfaces(int ii, double &dt_min, double &over
     const double *w = sc.w;
     // closing fast, a node must not sink more than a quarter of its length within one step
     if (sc.s - offset < skin) {
-      double approach = 0.0;
-      for (int d = 0; d < 3; ++d) {
-        double vq = 0.0;
-        for (int k = 0; k < 4; ++k) vq += w[k] * v[sc.node[k]][d];
-        approach += (v[i][d] - vq) * n[d];
-      }
+      const double approach = normal_speed(i, sc);
       if (approach < 0.0) dt_min = std::min(dt_min, 0.25 * length / -approach);
     }
     const double delta = offset - sc.s;

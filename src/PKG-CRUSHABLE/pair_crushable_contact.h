@@ -107,6 +107,7 @@ class PairCrushableContact : public Pair, public CrushableConversionListener {
     int node[4] = {0, 0, 0, 0};
   };
   std::vector<SurfaceContact> contacts;    // per list entry ii and body: ii * nbodies + b
+  double normal_speed(int i, const SurfaceContact &sc) const;
   void find_surface_contacts(int ii);
   double surface_energy_of(int ii) const;
   std::vector<int> offered;                // scratch: the elements offered to the surfaces
