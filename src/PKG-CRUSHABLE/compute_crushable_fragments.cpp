@@ -9,7 +9,8 @@
                             aggregate size 9.5 mm / sqrt(3) (paper Sec. 4.1)
      pieces yes|no          also count the intact pieces: connected groups of the group's
                             unconverted elements, linked through shared faces of two elements that
-                            have not failed (paper Sec. 5.2, Fig. 13); default no
+                            have neither failed nor been cracked through (cracks oriented) (paper
+                            Sec. 5.2, Fig. 13); default no
      mirror group-ID        (repeatable, with pieces) the nodes of a symmetry plane of the model: a
                             piece with a node on k such planes joins its mirror images, and is
                             binned at 2^k times its mass here (its weight stays its mass)
@@ -229,7 +230,8 @@ void ComputeCrushableFragments::compute_array()
 }
 
 // Intact pieces: each unconverted element of the group starts with its own tag as label; labels
-// flow to the lowest across every face whose two elements have not failed, with the ghosts'
+// flow to the lowest across every face whose two elements have neither failed nor been cracked
+// through (a crack open through an element separates what lies on its two sides), with the ghosts'
 // labels refreshed by forward communication, until no label changes on any rank. Then each piece's
 // mass and momentum are summed over the ranks.
 std::vector<ComputeCrushableFragments::Piece> ComputeCrushableFragments::find_pieces()
@@ -243,7 +245,8 @@ std::vector<ComputeCrushableFragments::Piece> ComputeCrushableFragments::find_pi
   for (int i = 0; i < atom->nlocal; ++i)
     if (is_element(i)) {
       label[i] = static_cast<double>(atom->tag[i]);
-      broken[i] = elements->carrier_scalars(i).failed;
+      const crushable::PointScalars sc = elements->carrier_scalars(i);
+      broken[i] = sc.failed > 0.5 || sc.cracked_through > 0.5 ? 1.0 : 0.0;
     }
   comm_values = 2;
   comm->forward_comm(this);

@@ -53,6 +53,13 @@ std::string error_of(const std::string &text)
   return "";
 }
 
+ConcreteParameters crack_band_params(const std::string &text)
+{
+  std::istringstream in(text);
+  return crushable::concrete_parameters(
+      crushable::parse_parameter_file(in, "SAC7_crack_band.crushable", {crushable::concrete_schema()}));
+}
+
 }    // namespace
 
 TEST(ConcreteParameters, Table1InSI)
@@ -151,4 +158,15 @@ TEST(ConcreteParameters, CrackBandCrossChecks)
                         "J/m^2, N/m, N/mm)"));
   EXPECT_THAT(error_of(sac7_with("damage      paper ", "damage      paper x\ntension_cutoff mean x\n#")),
               HasSubstr("tension_cutoff belongs to 'damage crack_band'"));
+  // cracks: isotropic by default, oriented on request; only with crack_band's principal cut-off
+  EXPECT_EQ(crack_band_params(crack_band_with("G_F ", "G_F ")).cracks, crushable::CrackDamage::isotropic);
+  EXPECT_EQ(crack_band_params(crack_band_with("tension_cutoff principal", "cracks oriented x\ntension_cutoff principal"))
+                .cracks,
+            crushable::CrackDamage::oriented);
+  EXPECT_THAT(error_of(crack_band_with("tension_cutoff principal", "cracks sideways x\ntension_cutoff principal")),
+              HasSubstr("'cracks' must be one of: isotropic, oriented"));
+  EXPECT_THAT(error_of(crack_band_with("tension_cutoff principal", "cracks oriented x\ntension_cutoff mean")),
+              HasSubstr("'cracks oriented' needs 'tension_cutoff principal'"));
+  EXPECT_THAT(error_of(sac7_with("damage      paper ", "damage      paper x\ncracks oriented x\n#")),
+              HasSubstr("cracks belongs to 'damage crack_band'"));
 }

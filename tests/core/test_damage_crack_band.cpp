@@ -12,6 +12,8 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
+#include <tuple>
 #include <vector>
 
 using crushable::ConcreteParameters;
@@ -34,8 +36,40 @@ ConcreteParameters crack_band(crushable::TensionCutoff cutoff)
   return m;
 }
 
+ConcreteParameters crack_band(crushable::CrackDamage cracks)
+{
+  ConcreteParameters m = crack_band();
+  m.cracks = cracks;
+  return m;
+}
+
 constexpr crushable::TensionCutoff kCutoffs[] = {crushable::TensionCutoff::principal, crushable::TensionCutoff::mean};
 const char *name_of(crushable::TensionCutoff c) { return c == crushable::TensionCutoff::principal ? "principal" : "mean"; }
+constexpr crushable::CrackDamage kCrackModes[] = {crushable::CrackDamage::isotropic, crushable::CrackDamage::oriented};
+const char *name_of(crushable::CrackDamage c) { return c == crushable::CrackDamage::isotropic ? "isotropic" : "oriented"; }
+
+// The laws' variants: both cut-offs with isotropic cracks, and the principal one with oriented cracks
+std::vector<ConcreteParameters> all_variants()
+{
+  std::vector<ConcreteParameters> out;
+  for (const auto cutoff : kCutoffs) out.push_back(crack_band(cutoff));
+  out.push_back(crack_band(crushable::CrackDamage::oriented));
+  return out;
+}
+std::string name_of(const ConcreteParameters &m)
+{
+  return std::string(name_of(m.tension_cutoff)) + ", " + name_of(m.cracks);
+}
+
+// A crack has gone through the point: it failed (isotropic cracks raise D to 1) or one of its
+// oriented cracks has softened through (d_i > 0.95).
+bool cracked_through(const ConcreteState &st)
+{
+  if (st.failed) return true;
+  for (const double d : st.crack_damage)
+    if (d > crushable::kFailureDamage) return true;
+  return false;
+}
 
 Mat3 uniaxial_strain(double rate)
 {
@@ -85,25 +119,29 @@ TEST(CrackBand, HjcFailureStainHasTheMinimumAndThePapersTwoPoints)
 // mean tension -p with tension_cutoff mean; it falls to zero as the cracks open.
 TEST(CrackBand, SpallStrengthUnderUniaxialStrainIsTTimesDifAtThreeRates)
 {
-  for (const auto cutoff : kCutoffs) {
-    const auto m = crack_band(cutoff);
+  for (const auto &m : all_variants()) {
     const double T = m.T_bar * m.sigma_0;
     for (const double rate : {1.0, 30.0, 150.0}) {
       ConcreteState st;
       const double dt = 2e-6 / rate;    // 2e-6 strain a step
       double peak_tension = 0.0, t = 0.0;
       int steps = 0;
-      while (!st.failed && steps < 100000) {
+      while (!cracked_through(st) && steps < 100000) {
         const auto u =
             crushable::concrete_update(m, uniaxial_strain(rate), dt, t, st, crushable::PointExtent{nullptr, 0, 1e-3});
-        peak_tension = std::max(peak_tension, cutoff == crushable::TensionCutoff::principal ? u.sigma(0, 0) : -st.p);
+        peak_tension =
+            std::max(peak_tension, m.tension_cutoff == crushable::TensionCutoff::principal ? u.sigma(0, 0) : -st.p);
         t += dt;
         ++steps;
       }
-      ASSERT_TRUE(st.failed) << name_of(cutoff) << " rate " << rate;
+      ASSERT_TRUE(cracked_through(st)) << name_of(m) << " rate " << rate;
       const double expected = T * crushable::tensile_dif(m, rate);
-      EXPECT_NEAR(peak_tension, expected, 0.10 * expected) << name_of(cutoff) << " rate " << rate << " /s";
+      EXPECT_NEAR(peak_tension, expected, 0.10 * expected) << name_of(m) << " rate " << rate << " /s";
       EXPECT_GT(st.crack_strain, 0.0);
+      if (m.cracks == crushable::CrackDamage::oriented) {
+        EXPECT_NEAR(std::fabs(st.crack_normal1.x()), 1.0, 1e-9) << "the crack opens normal to the pull";
+        EXPECT_EQ(st.D, 0.0) << "a crack does not damage the concrete between cracks";
+      }
     }
   }
 }
@@ -117,7 +155,7 @@ struct BarRun {
   double crack_work = 0.0;      // J, summed over all elements
   double crack_work_notch = 0.0;    // J, of the notched cell's six
   double area = 0.0;            // m^2, the bar's cross-section
-  int failed = 0;               // elements that failed
+  int failed = 0;               // elements cracked through (failed, or an oriented crack through)
   int cracked = 0;              // elements with open cracks
 };
 
@@ -195,11 +233,11 @@ BarRun pull_notched_bar(const ConcreteParameters &m, double h, int cells)
     }
     if (t_failed < 0.0)
       for (int e = 6 * (cells / 2); e < 6 * (cells / 2) + 6; ++e)
-        if (state[e].failed) t_failed = t;
+        if (cracked_through(state[e])) t_failed = t;
   }
   for (const auto &s : state) {
-    run.failed += s.failed ? 1 : 0;
-    run.cracked += s.crack_strain > 0.0 || s.failed ? 1 : 0;
+    run.failed += cracked_through(s) ? 1 : 0;
+    run.cracked += s.crack_strain > 0.0 || cracked_through(s) ? 1 : 0;
   }
   return run;
 }
@@ -211,16 +249,17 @@ BarRun pull_notched_bar(const ConcreteParameters &m, double h, int cells)
 // a cell whose mean tension softens, so the bar does not unload and cracking spreads.
 TEST(CrackBand, CrackThroughABarDissipatesGFPerAreaAtTwoElementSizes)
 {
-  for (const auto cutoff : {crushable::TensionCutoff::principal}) {
-    const auto m = crack_band(cutoff);
+  for (const auto cracks : kCrackModes) {
+    const auto m = crack_band(cracks);
     for (const auto &[h, cells] : {std::pair<double, int>{1e-3, 21}, std::pair<double, int>{0.5e-3, 41}}) {
       const BarRun run = pull_notched_bar(m, h, cells);
-      std::printf("%s, h %g: crack work %.4e J (notched cell %.4e), G_F A %.4e J, %d elements cracked, %d failed\n",
-                  name_of(cutoff), h, run.crack_work, run.crack_work_notch, m.G_F * run.area, run.cracked, run.failed);
-      EXPECT_GE(run.failed, 1) << name_of(cutoff) << " h " << h;
+      std::printf("%s, h %g: crack work %.4e J (notched cell %.4e), G_F A %.4e J, %d elements cracked, %d through\n",
+                  name_of(m).c_str(), h, run.crack_work, run.crack_work_notch, m.G_F * run.area, run.cracked,
+                  run.failed);
+      EXPECT_GE(run.failed, 1) << name_of(m) << " h " << h;
       EXPECT_GT(run.crack_work_notch, 0.95 * run.crack_work)
-          << name_of(cutoff) << " h " << h << ": the crack stays in the notched cell";
-      EXPECT_NEAR(run.crack_work, m.G_F * run.area, 0.10 * m.G_F * run.area) << name_of(cutoff) << " h " << h;
+          << name_of(m) << " h " << h << ": the crack stays in the notched cell";
+      EXPECT_NEAR(run.crack_work, m.G_F * run.area, 0.10 * m.G_F * run.area) << name_of(m) << " h " << h;
     }
   }
 }
@@ -229,8 +268,7 @@ TEST(CrackBand, SecondLawAlongRandomHistories)
 {
   // no dissipation term is ever negative, D never decreases, theta never falls, and the open
   // cracks never have negative volume
-  for (const auto cutoff : kCutoffs) {
-    const auto m = crack_band(cutoff);
+  for (const auto &m : all_variants()) {
     std::mt19937 gen(2027);
     std::normal_distribution<double> n(0.0, 1.0);
     std::uniform_real_distribution<double> size(0.2e-3, 20e-3);
@@ -249,7 +287,7 @@ TEST(CrackBand, SecondLawAlongRandomHistories)
         t += dt;
         ASSERT_TRUE(u.reliable);
         ASSERT_GE(u.plastic_work, 0.0);
-        ASSERT_GE(u.crack_work, 0.0) << "history " << history << " step " << step;
+        ASSERT_GE(u.crack_work, 0.0) << name_of(m) << " history " << history << " step " << step;
         ASSERT_GE(u.damage_heat, 0.0);
         ASSERT_GE(u.fracture_energy, 0.0);
         ASSERT_GE(u.compaction_work, 0.0);
@@ -257,6 +295,11 @@ TEST(CrackBand, SecondLawAlongRandomHistories)
         ASSERT_LE(st.D, 1.0);
         ASSERT_GE(st.crack_strain, 0.0);
         ASSERT_GE(st.theta, before.theta);
+        for (int i = 0; i < 3; ++i) {
+          ASSERT_GE(st.crack_damage[i], before.crack_damage[i]) << name_of(m);
+          ASSERT_LE(st.crack_damage[i], 1.0);
+          ASSERT_GE(st.crack_opening[i], 0.0);
+        }
       }
     }
   }
@@ -288,4 +331,130 @@ TEST(CrackBand, CompressionClosesOpenCracksFirst)
   EXPECT_EQ(st.crack_strain, 0.0);
   const double expected = open - p_start / m.K_E;    // crack strain + the elastic tension's strain
   EXPECT_NEAR(steps * dt * 100.0, expected, 0.02 * expected);
+}
+
+namespace {
+
+// One point in uniaxial strain along x pulled until its crack has softened through to d = 1 (or,
+// isotropic, failed).
+ConcreteState cracked_along_x(const ConcreteParameters &m, double &t)
+{
+  ConcreteState st;
+  const double dt = 1e-8;
+  while (!st.failed && st.crack_damage[0] < 1.0 && t < 1e-3) {
+    crushable::concrete_update(m, uniaxial_strain(100.0), dt, t, st, crushable::PointExtent{nullptr, 0, 1e-3});
+    t += dt;
+  }
+  return st;
+}
+
+}    // namespace
+
+// cracks oriented: a point split by one crack is concrete on both sides. It carries compression
+// and tension along the crack's plane, with the elastic moduli of the intact concrete, but no
+// shear across the crack's plane; with isotropic cracks the same point has failed and carries none.
+TEST(CrackBand, OrientedCrackCarriesStressAlongItsPlaneButNoShearAcrossIt)
+{
+  const auto m = crack_band(crushable::CrackDamage::oriented);
+  double t = 0.0;
+  const ConcreteState cracked = cracked_along_x(m, t);
+  ASSERT_TRUE(cracked_through(cracked));
+  ASSERT_FALSE(cracked.failed);
+  const crushable::PointExtent extent{nullptr, 0, 1e-3};
+  const double dt = 1e-8, rate = 100.0, steps = 100;    // 1e-4 strain
+  // compression along y, in the crack's plane, z held: the open crack leaves x free (its closing
+  // takes the Poisson strain), so sigma_yy = -(M - lambda^2 / M) strain with M = K + 4/3 G and
+  // lambda = K - 2/3 G, and sigma_xx stays 0
+  {
+    ConcreteState st = cracked;
+    Mat3 L = Mat3::Zero();
+    L(1, 1) = -rate;
+    const Mat3 start = st.s - st.p * Mat3::Identity();
+    crushable::ConcreteUpdate u;
+    for (int k = 0; k < steps; ++k) u = crushable::concrete_update(m, L, dt, t + k * dt, st, extent);
+    const double strain = rate * dt * steps;
+    const double M = m.K_E + 4.0 / 3.0 * m.G, lambda = m.K_E - 2.0 / 3.0 * m.G;
+    const double expected = (M - lambda * lambda / M) * strain;
+    EXPECT_NEAR(start(1, 1) - u.sigma(1, 1), expected, 0.02 * expected);
+    EXPECT_LT(std::fabs(u.sigma(0, 0)), 1e-3 * expected);
+    EXPECT_EQ(st.D, 0.0);
+  }
+  // shear in the crack's plane (y-z) is carried at G; shear across it (x-y) is not
+  for (const auto &[a, b, carried] : {std::tuple<int, int, bool>{1, 2, true}, std::tuple<int, int, bool>{0, 1, false}}) {
+    ConcreteState st = cracked;
+    Mat3 L = Mat3::Zero();
+    L(a, b) = rate;    // simple shear: gamma = rate t
+    crushable::ConcreteUpdate u;
+    for (int k = 0; k < steps; ++k) u = crushable::concrete_update(m, L, dt, t + k * dt, st, extent);
+    const double elastic = m.G * rate * dt * steps;
+    if (carried) EXPECT_NEAR(u.sigma(a, b), elastic, 0.02 * elastic) << a << b;
+    else EXPECT_LT(std::fabs(u.sigma(a, b)), 1e-3 * elastic) << a << b;
+  }
+  // the isotropic law's point cracked the same way has failed and carries nothing in tension
+  const auto iso = crack_band(crushable::CrackDamage::isotropic);
+  double t_iso = 0.0;
+  const ConcreteState failed = cracked_along_x(iso, t_iso);
+  EXPECT_TRUE(failed.failed);
+}
+
+// cracks oriented: the next crack opens across the first one's plane, at the strength the first
+// fixed, and a point cracked through in all three directions is rubble: it fails (D = 1).
+TEST(CrackBand, OrientedCracksAreOrthogonalAndThreeFailThePoint)
+{
+  const auto m = crack_band(crushable::CrackDamage::oriented);
+  double t = 0.0;
+  ConcreteState st = cracked_along_x(m, t);
+  const double T_dyn = st.crack_strength;
+  const crushable::PointExtent extent{nullptr, 0, 1e-3};
+  const double dt = 1e-8;
+  for (int axis = 1; axis < 3; ++axis) {
+    Mat3 L = Mat3::Zero();
+    L(axis, axis) = 100.0;
+    double peak = 0.0;
+    int k = 0;
+    while (st.crack_damage[axis] <= crushable::kFailureDamage && k++ < 100000) {
+      const auto u = crushable::concrete_update(m, L, dt, t, st, extent);
+      peak = std::max(peak, u.sigma(axis, axis));
+      t += dt;
+    }
+    EXPECT_NEAR(peak, T_dyn, 0.05 * T_dyn) << "axis " << axis;
+    EXPECT_EQ(st.failed, axis == 2) << "axis " << axis;
+  }
+  crushable::concrete_update(m, Mat3::Zero(), dt, t, st, extent);    // N8: failure the cycle after
+  EXPECT_TRUE(st.failed);
+  EXPECT_EQ(st.D, 1.0);
+}
+
+// cracks oriented: the cracks turn with the material (a rigid rotation carries the frame), and
+// compression across an open crack first closes it at no stress.
+TEST(CrackBand, OrientedCrackTurnsWithTheMaterialAndClosesUnderCompression)
+{
+  const auto m = crack_band(crushable::CrackDamage::oriented);
+  double t = 0.0;
+  ConcreteState st = cracked_along_x(m, t);
+  const crushable::PointExtent extent{nullptr, 0, 1e-3};
+  // a quarter turn about z: the normal goes from x to y
+  const double dt = 1e-7, spin = 1e3;
+  Mat3 W = Mat3::Zero();
+  W(1, 0) = spin;
+  W(0, 1) = -spin;
+  const int turn = static_cast<int>(std::lround(0.5 * M_PI / (spin * dt)));
+  for (int k = 0; k < turn; ++k) crushable::concrete_update(m, W, dt, t + k * dt, st, extent);
+  t += turn * dt;
+  EXPECT_NEAR(std::fabs(st.crack_normal1.y()), 1.0, 1e-3);
+  // compressing along the normal (now y) closes the crack before the stress across it turns compressive
+  const double open = st.crack_opening[0];
+  ASSERT_GT(open, 0.0);
+  Mat3 L = Mat3::Zero();
+  L(1, 1) = -100.0;
+  const double dt_c = 1e-8;
+  int steps = 0;
+  double sigma_yy = 0.0;
+  while (st.crack_opening[0] > 0.0 && steps < 100000) {
+    sigma_yy = crushable::concrete_update(m, L, dt_c, t, st, extent).sigma(1, 1);
+    t += dt_c;
+    ++steps;
+    ASSERT_LE(-sigma_yy, 1e-4 * m.K_E) << "step " << steps;
+  }
+  EXPECT_NEAR(steps * dt_c * 100.0, open, 0.02 * open);
 }

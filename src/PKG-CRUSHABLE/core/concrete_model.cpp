@@ -293,6 +293,143 @@ Crack open_crack(const ConcreteParameters &m, const Mat3 &Drate, double dt, doub
   return out;
 }
 
+// cracks oriented: the crack frame (columns n_1, n_2, n_3) and each crack's shear retention
+// r_i = 1 - d_i (1 for a direction without a crack).
+// n_2 is fixed when the second crack opens; until then any unit vector normal to n_1 completes the
+// frame (with one crack, the shear factors of the two in-plane axes are the same).
+bool has_crack_frame(const ConcreteState &st) { return st.crack_normal1.squaredNorm() > 0.0; }
+bool has_second_crack(const ConcreteState &st) { return st.crack_normal2.squaredNorm() > 0.0; }
+Mat3 crack_frame(const ConcreteState &st)
+{
+  Mat3 Q;
+  const Vec3 &n1 = st.crack_normal1;
+  Q.col(0) = n1;
+  if (has_second_crack(st)) {
+    Q.col(1) = st.crack_normal2;
+  } else {
+    const Vec3 other = std::fabs(n1.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+    Q.col(1) = (other - other.dot(n1) * n1).normalized();
+  }
+  Q.col(2) = n1.cross(Q.col(1));
+  return Q;
+}
+
+// The direction of the largest principal stress in the plane normal to n (the next crack's normal)
+// and that stress.
+std::pair<Vec3, double> largest_in_plane(const Mat3 &sigma, const Vec3 &n)
+{
+  const Mat3 P = Mat3::Identity() - n * n.transpose();
+  Eigen::SelfAdjointEigenSolver<Mat3> eig;
+  eig.computeDirect(P * sigma * P);
+  // P sigma P has n as an eigenvector (eigenvalue 0); of the other two, the larger
+  int best = -1;
+  for (int k = 2; k >= 0; --k) {
+    if (std::fabs(eig.eigenvectors().col(k).dot(n)) > 0.5) continue;
+    if (best < 0 || eig.eigenvalues()(k) > eig.eigenvalues()(best)) best = k;
+  }
+  const Vec3 v = eig.eigenvectors().col(best);
+  return {(v - v.dot(n) * n).normalized(), eig.eigenvalues()(best)};
+}
+// Scales the shear components of s on the crack planes, in the frame Q: component (a, b), a != b,
+// by factor_a factor_b (a crack's plane carries shear in proportion to 1 - d, as eq. (58) scales the
+// whole deviator by 1 - D). Diagonal components are the cut-off's; s stays deviatoric.
+void scale_crack_shear(Mat3 &s, const Mat3 &Q, const std::array<double, 3> &factor)
+{
+  Mat3 f = Q.transpose() * s * Q;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b)
+      if (a != b) f(a, b) *= factor[a] * factor[b];
+  s = Q * f * Q.transpose();
+}
+
+// cracks oriented: the tensile cut-off and crack-band softening of open_crack, per crack. The first
+// crack opens normal to the largest principal stress when it passes T_dyn (1 - D); the frame of the
+// principal directions then stays in the material (fixed orthogonal cracks, as in smeared fixed-crack
+// models, Rots 1988). Each direction i carries its own damage d_i: the normal stress across it is
+// cut off at T_dyn (1 - D) (1 - d_i), d_i grows by T_dyn h_i / (2 G_F) per unit opening strain (G_F per
+// unit area of that crack), and a crack under compression closes first, reversibly. A crack does not
+// raise D: concrete between cracks is intact (D is the plastic part's), so a point split by one crack
+// still carries stress along its plane and compression across it.
+Crack open_oriented_cracks(const ConcreteParameters &m, const Mat3 &Drate, double dt, double p_trial,
+                           const Mat3 &s_trial, double G_D, double c, double phi, double D_old,
+                           const PointExtent &extent, ConcreteState &st)
+{
+  Crack out;
+  out.p = p_trial;
+  out.s = s_trial;
+  Mat3 sigma = s_trial - p_trial * Mat3::Identity();
+  const bool tension = !largest_eigenvalue_at_most(sigma, 0.0);
+  if (!tension) {
+    st.tension_strain = 0.0;
+    st.tension_time = 0.0;
+    if (!has_crack_frame(st) || st.crack_strain <= 0.0) return out;    // nothing to open or close
+  } else {
+    Eigen::SelfAdjointEigenSolver<Mat3> rate;
+    rate.computeDirect(Drate, Eigen::EigenvaluesOnly);
+    st.tension_strain += std::max(rate.eigenvalues()(2), 0.0) * dt;
+    st.tension_time += dt;
+  }
+  const double T_dyn = st.crack_strength > 0.0
+                           ? st.crack_strength
+                           : m.T_bar * m.sigma_0 * tensile_dif(m, st.tension_strain / st.tension_time);
+  const double T_intact = T_dyn * (1.0 - D_old);    // the cut-off of a direction without a crack
+  if (!has_crack_frame(st)) {
+    if (largest_eigenvalue_at_most(sigma, T_intact)) return out;
+    Eigen::SelfAdjointEigenSolver<Mat3> eig;
+    eig.computeDirect(sigma);
+    if (!(eig.eigenvalues()(2) > T_intact)) return out;    // round-off of the test above
+    st.crack_normal1 = eig.eigenvectors().col(2);
+    st.crack_strength = T_dyn;
+  }
+  Mat3 Q = crack_frame(st);
+  const double K = std::max(response_at(m, c, phi).K_t, m.K_E);
+  const double M = K + 4.0 / 3.0 * G_D;    // uniaxial-strain modulus: a crack opens normal to n
+  double scale = 1.0;
+  for (int i = 0; i < 3; ++i) {
+    // the second crack opens normal to the largest principal stress in the first one's plane
+    if (i == 1 && !has_second_crack(st)) {
+      const auto [n2, t2] = largest_in_plane(sigma, st.crack_normal1);
+      if (!(t2 > T_intact)) break;    // no second crack, hence no third
+      st.crack_normal2 = n2;
+      Q = crack_frame(st);
+    }
+    const Vec3 n = Q.col(i);
+    const double t = n.dot(sigma * n);
+    double &e = st.crack_opening[i], &d = st.crack_damage[i];
+    double de = 0.0, dd = 0.0, work = 0.0;
+    if (e > 0.0 && t < 0.0) {
+      de = -std::min(e, -t / M);    // compression closes the crack first, at no traction
+    } else {
+      const double T_cut = T_intact * (1.0 - d);
+      if (!(t > T_cut)) continue;
+      if (!(st.crack_widths[i] > 0.0)) st.crack_widths[i] = extent.width(n);
+      const double g = st.crack_widths[i] > 0.0 ? T_dyn * st.crack_widths[i] / (2.0 * m.G_F) : 0.0;
+      const double a = T_intact * g / M;
+      if (g > 0.0 && a < 1.0) {
+        de = (t - T_cut) / (M * (1.0 - a));
+        dd = g * de;
+      }
+      if (!(g > 0.0 && a < 1.0) || d + dd >= 1.0) {    // snap-back, no size, or softened through
+        dd = 1.0 - d;
+        de = t / M;
+      }
+      work = 0.5 * (T_cut + T_intact * (1.0 - d - dd)) * de;
+    }
+    e = std::max(e + de, 0.0);
+    d += dd;
+    scale *= std::exp(-de / 3.0);
+    const Mat3 shear = de * dev(n * n.transpose());
+    out.s -= 2.0 * G_D * shear;
+    out.shear += shear;
+    out.work += work;
+    out.p = response_at(m, c * scale, phi).p;
+    sigma = out.s - out.p * Mat3::Identity();
+  }
+  st.crack_strain = st.crack_opening[0] + st.crack_opening[1] + st.crack_opening[2];
+  out.scale = scale;
+  return out;
+}
+
 }    // namespace
 
 double concrete_pressure(const ConcreteParameters &m, double JE, double phi)
@@ -387,8 +524,10 @@ ConcreteUpdate concrete_update(const ConcreteParameters &m, const Mat3 &L, doubl
   double phi = phi_old;
   const double c_trial = cube_root_near_one(JE_trial);
   const bool crack_band = m.damage_law == DamageLaw::crack_band;
+  const bool oriented = crack_band && m.cracks == CrackDamage::oriented;
   double p_trial, vol_factor = 1.0;    // vol_factor: compaction's (and the cracks') scaling of F^E
-  if (crack_band && st.crack_strain > 0.0) vol_factor = close_cracks(m, c_trial, phi_old, st);
+  // isotropic cracks close on the pressure here; oriented ones on their normal stress (below)
+  if (crack_band && !oriented && st.crack_strain > 0.0) vol_factor = close_cracks(m, c_trial, phi_old, st);
   const double c_eff = c_trial * vol_factor;
   if (compacted(m, phi_old)) {
     p_trial = compacted_pressure(m, vol_factor == 1.0 ? JE_trial : c_eff * c_eff * c_eff);
@@ -405,15 +544,38 @@ ConcreteUpdate concrete_update(const ConcreteParameters &m, const Mat3 &L, doubl
   // ---- deviatoric trial: rate form (58) with the damaged shear modulus ----
   const double G_D = m.G * (1.0 - D_old);
   const Mat3 R = spin_rotation(W, dt);
-  Mat3 s = R * st.s * R.transpose() + 2.0 * G_D * dt * Ddev;
+  Mat3 s_increment = 2.0 * G_D * dt * Ddev;
+  // cracks oriented: the frame turns with the material; a crack's plane takes shear at G_D (1 - d)
+  const bool cracked = oriented && has_crack_frame(st);
+  std::array<double, 3> retention_old{1.0, 1.0, 1.0};
+  if (cracked) {
+    st.crack_normal1 = R * st.crack_normal1;
+    st.crack_normal2 = R * st.crack_normal2;
+    for (int i = 0; i < 3; ++i) retention_old[i] = 1.0 - st.crack_damage[i];
+    scale_crack_shear(s_increment, crack_frame(st), retention_old);
+  }
+  Mat3 s = R * st.s * R.transpose() + s_increment;
 
   // ---- damage crack_band: the tensile cut-off on the principal stress opens cracks ----
   Crack crack;
   if (crack_band && !st.failed) {
-    crack = open_crack(m, Drate, dt, p_trial, s, G_D, c_trial * vol_factor, phi, D_old, extent, st);
+    crack = oriented ? open_oriented_cracks(m, Drate, dt, p_trial, s, G_D, c_trial * vol_factor, phi, D_old, extent, st)
+                     : open_crack(m, Drate, dt, p_trial, s, G_D, c_trial * vol_factor, phi, D_old, extent, st);
     vol_factor *= crack.scale;
     p_trial = crack.p;
     s = crack.s;
+  }
+  // cracks oriented: the shear the cracks' planes can no longer carry, as (58) scales the deviator
+  bool all_cracks_through = false;
+  if (oriented && has_crack_frame(st) && !st.failed) {
+    std::array<double, 3> ratio;
+    all_cracks_through = true;
+    for (int i = 0; i < 3; ++i) {
+      const double r_new = 1.0 - st.crack_damage[i];
+      ratio[i] = retention_old[i] > 0.0 ? r_new / retention_old[i] : 0.0;
+      all_cracks_through = all_cracks_through && st.crack_damage[i] > kFailureDamage;
+    }
+    scale_crack_shear(s, crack_frame(st), ratio);
   }
   const double p_new = st.failed ? std::max(p_trial, 0.0) : p_trial;
 
@@ -440,6 +602,8 @@ ConcreteUpdate concrete_update(const ConcreteParameters &m, const Mat3 &L, doubl
   double dD = 0.0;
   if (!st.failed && crack_band) {
     dD = dlambda / hjc_failure_strain(m, p_new) + crack.dD;
+    // cracks oriented: a point cracked through in all three directions is rubble: it fails (N8)
+    if (all_cracks_through) dD = 1.0 - D_old;
   } else if (!st.failed) {
     dD = m.kappa_hat * dlambda * macaulay(1.0 - m.pi_D * p_new / m.sigma_0);
     if (p_new < 0.0) {
@@ -463,7 +627,7 @@ ConcreteUpdate concrete_update(const ConcreteParameters &m, const Mat3 &L, doubl
   // J^E as the product of determinants again, so that a step without flow has J^E = JE_trial u^3
   // and the cube root c_trial u exactly, with no root to take
   // the crack's deviatoric part, dev(de n (x) n), is inelastic too (its dilatation is in vol_factor)
-  const bool flows = dlambda > 0.0 || crack.dD > 0.0;
+  const bool flows = dlambda > 0.0 || crack.dD > 0.0 || crack.shear != Mat3::Zero();
   const Mat3 LD = lambda_rate * flow + crack.shear / dt;
   const Mat3 expLE = flows ? exponential_update(L - LD, dt) : expL;
   st.FE = expLE * st.FE * vol_factor;

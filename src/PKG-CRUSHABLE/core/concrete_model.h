@@ -10,6 +10,8 @@
 #include "point_extent.h"
 #include "tensor.h"
 
+#include <array>
+
 namespace crushable {
 
 struct ConcreteState {
@@ -34,6 +36,14 @@ struct ConcreteState {
   double tension_strain = 0.0;   // integral of the largest principal stretch rate over the current tension
   double tension_time = 0.0;     // duration of the current tension (s); both reset once the point
                                  // is out of tension (sigma_1 <= 0, or p >= 0 with tension_cutoff mean)
+  // cracks oriented: up to three orthogonal cracks fixed in the material (rotating with it), with
+  // normals n_1, n_2 and n_3 = n_1 x n_2; n_1 = 0 while the point has not cracked, n_2 = 0 until
+  // its second crack opens (normal to the largest principal stress in the first one's plane)
+  Vec3 crack_normal1 = Vec3::Zero();
+  Vec3 crack_normal2 = Vec3::Zero();
+  std::array<double, 3> crack_opening{};    // opening strain of each crack (>= 0; 0 when closed)
+  std::array<double, 3> crack_damage{};     // damage d_i of each crack, acting across its plane
+  std::array<double, 3> crack_widths{};     // crack-band width of each, fixed when it first opens (m)
 };
 
 // What one update returns besides the new state. Energies are per unit current volume over the

@@ -57,7 +57,10 @@ const ModelSchema &concrete_schema()
         "paper: eq. (21) of the paper; crack_band: HJC failure strain, rate-dependent tensile cut-off and "
         "crack-band softening (doc/damage_laws.md)"},
        {"tension_cutoff", {"principal", "mean"}, "principal",
-        "damage crack_band's tensile cut-off: on the largest principal stress, or on the mean tension -p (HJC)"}}};
+        "damage crack_band's tensile cut-off: on the largest principal stress, or on the mean tension -p (HJC)"},
+       {"cracks", {"isotropic", "oriented"}, "isotropic",
+        "damage crack_band's cracks: their damage is the point's scalar D (isotropic), or each of up to three "
+        "orthogonal cracks has its own damage acting across its plane (oriented)"}}};
   return schema;
 }
 
@@ -95,6 +98,14 @@ ConcreteParameters concrete_parameters(const ParameterSet &s)
   if (p.damage_law == DamageLaw::paper && s.option_line("tension_cutoff") > 0)
     throw InputError(where + std::to_string(s.option_line("tension_cutoff")) +
                      ": tension_cutoff belongs to 'damage crack_band'; the file uses 'damage paper'");
+  p.cracks = s.option("cracks") == "oriented" ? CrackDamage::oriented : CrackDamage::isotropic;
+  if (p.damage_law == DamageLaw::paper && s.option_line("cracks") > 0)
+    throw InputError(where + std::to_string(s.option_line("cracks")) +
+                     ": cracks belongs to 'damage crack_band'; the file uses 'damage paper'");
+  if (p.cracks == CrackDamage::oriented && p.tension_cutoff == TensionCutoff::mean)
+    throw InputError(where + std::to_string(s.option_line("cracks")) +
+                     ": 'cracks oriented' needs 'tension_cutoff principal' (a crack has a normal; line " +
+                     std::to_string(s.option_line("tension_cutoff")) + " asks for mean)");
   if (p.damage_law == DamageLaw::paper) {
     p.kappa_hat = s.get("kappa_hat");
     p.pi_D = s.get("pi_D");

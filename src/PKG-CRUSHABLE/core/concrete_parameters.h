@@ -15,6 +15,11 @@ enum class DamageLaw {
 // Tensile cut-off of damage crack_band: on the largest principal stress, or on the mean tension.
 enum class TensionCutoff { principal, mean };
 
+// Cracks of damage crack_band: their damage is the point's one scalar D (isotropic), or each of up
+// to three orthogonal cracks fixed in the material has its own damage d_i that acts across its
+// plane only, while D is the plastic part's (oriented; doc/damage_laws.md).
+enum class CrackDamage { isotropic, oriented };
+
 struct ConcreteParameters {
   double rho_0;        // reference mass density
   double kappa;        // thermal conductivity (eq. 13, last term)
@@ -41,6 +46,7 @@ struct ConcreteParameters {
   bool tension_peak_only;
   DamageLaw damage_law;
   TensionCutoff tension_cutoff;    // damage crack_band's 'tension_cutoff' line
+  CrackDamage cracks;              // damage crack_band's 'cracks' line
   // damage crack_band (doc/damage_laws.md)
   double D_1, D_2;       // HJC failure strain D_1 (P* + T*)^D_2 (Holmquist et al. 1993)
   double EFMIN;          // HJC minimum failure strain

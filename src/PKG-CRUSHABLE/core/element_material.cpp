@@ -11,15 +11,16 @@
 namespace crushable {
 namespace {
 
-// ---- clayton_concrete: ConcreteState <-> 34 doubles ----
-constexpr int kConcreteStateSize = 34;
+// ---- clayton_concrete: ConcreteState <-> 49 doubles ----
+constexpr int kConcreteStateSize = 49;
 // where each part of ConcreteState lies in the packed doubles (FE and s column-major)
 enum ConcreteSlot {
   kFE = 0, kDeviator = 9, kPressure = 18, kPorosity, kDamage, kPlasticStrain, kTemperature, kFailed,
   kFragmentStart, kFragmentStrain, kFragmentRate, kFragmentSize, kPeakTension, kCrackStrain, kCrackWidth,
-  kCrackStrength, kTensionStrain, kTensionTime
+  kCrackStrength, kTensionStrain, kTensionTime, kCrackNormal1, kCrackNormal2 = kCrackNormal1 + 3,
+  kCrackOpening = kCrackNormal2 + 3, kCrackDamage = kCrackOpening + 3, kCrackWidths = kCrackDamage + 3
 };
-static_assert(kTensionTime == kConcreteStateSize - 1, "the slots fill the packed state");
+static_assert(kCrackWidths + 3 == kConcreteStateSize, "the slots fill the packed state");
 
 void pack(const ConcreteState &s, double *v)
 {
@@ -41,6 +42,11 @@ void pack(const ConcreteState &s, double *v)
   v[kCrackStrength] = s.crack_strength;
   v[kTensionStrain] = s.tension_strain;
   v[kTensionTime] = s.tension_time;
+  std::copy(s.crack_normal1.data(), s.crack_normal1.data() + 3, v + kCrackNormal1);
+  std::copy(s.crack_normal2.data(), s.crack_normal2.data() + 3, v + kCrackNormal2);
+  std::copy(s.crack_opening.begin(), s.crack_opening.end(), v + kCrackOpening);
+  std::copy(s.crack_damage.begin(), s.crack_damage.end(), v + kCrackDamage);
+  std::copy(s.crack_widths.begin(), s.crack_widths.end(), v + kCrackWidths);
 }
 
 ConcreteState unpack_concrete(const double *v)
@@ -64,6 +70,11 @@ ConcreteState unpack_concrete(const double *v)
   s.crack_strength = v[kCrackStrength];
   s.tension_strain = v[kTensionStrain];
   s.tension_time = v[kTensionTime];
+  std::copy(v + kCrackNormal1, v + kCrackNormal1 + 3, s.crack_normal1.data());
+  std::copy(v + kCrackNormal2, v + kCrackNormal2 + 3, s.crack_normal2.data());
+  std::copy(v + kCrackOpening, v + kCrackOpening + 3, s.crack_opening.begin());
+  std::copy(v + kCrackDamage, v + kCrackDamage + 3, s.crack_damage.begin());
+  std::copy(v + kCrackWidths, v + kCrackWidths + 3, s.crack_widths.begin());
   return s;
 }
 
@@ -122,6 +133,8 @@ class ConcreteMaterial : public ElementMaterial {
     o.fragmentation_rate = v[kFragmentRate];
     o.fragmentation_start = v[kFragmentStart];
     o.failed = v[kFailed];
+    for (int i = 0; i < 3; ++i)
+      if (v[kCrackDamage + i] > kFailureDamage) o.cracked_through = 1.0;
     return o;
   }
   double sound_speed(const double *state) const override

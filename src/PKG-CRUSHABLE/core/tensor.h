@@ -8,6 +8,7 @@
 namespace crushable {
 
 using Mat3 = Eigen::Matrix3d;
+using Vec3 = Eigen::Vector3d;
 
 inline Mat3 sym(const Mat3 &a) { return 0.5 * (a + a.transpose()); }
 inline Mat3 skew(const Mat3 &a) { return 0.5 * (a - a.transpose()); }
