@@ -35,6 +35,7 @@
 #include "crushable_mesh_arrays.h"
 #include "fix_crushable_tet.h"
 
+#include "core/concrete_model.h"
 #include "core/element_material.h"
 #include "core/fragments.h"
 
@@ -246,7 +247,7 @@ std::vector<ComputeCrushableFragments::Piece> ComputeCrushableFragments::find_pi
     if (is_element(i)) {
       label[i] = static_cast<double>(atom->tag[i]);
       const crushable::PointScalars sc = elements->carrier_scalars(i);
-      broken[i] = sc.failed > 0.5 || sc.cracked_through > 0.5 ? 1.0 : 0.0;
+      broken[i] = sc.failed > 0.5 || sc.crack_damage > crushable::kFailureDamage ? 1.0 : 0.0;
     }
   comm_values = 2;
   comm->forward_comm(this);

@@ -42,7 +42,7 @@ using crushable::Mat3;
 using crushable::Vec3d;
 
 namespace {
-constexpr int kOutputColumns = 15;
+constexpr int kOutputColumns = 16;
 // global vector: the energies 1-6, the stable step 7, then 8 EROSION, 9 the pair styles' stable
 // step, 10 the number of particles, 11 the contact's largest overlap, 12 the work of the later
 // fixes (EXTERNAL), 13 what sets the step, 14 the element with the smallest stable step
@@ -980,6 +980,7 @@ void FixCrushableTet::write_output(int i, const crushable::PointScalars &s, cons
   o[7] = s.failed;
   crushable::to_voigt(sigma, &o[8]);
   o[14] = volume;
+  o[15] = s.crack_damage;
 }
 
 // The step's work of the later fixes, then finish_step.

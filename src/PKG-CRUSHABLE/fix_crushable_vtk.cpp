@@ -31,7 +31,7 @@ using namespace FixConst;
 
 namespace {
 constexpr int kNodeValues = 7;                 // tag, x, y, z, vx, vy, vz
-constexpr int kElementFields = 15;             // the per-atom array of fix crushable/tet
+constexpr int kElementFields = 16;             // the per-atom array of fix crushable/tet
 constexpr int kElementValues = 4 + kElementFields;
 const char *kScalarNames[] = {"pressure", "damage", "porosity", "temperature", "plastic_strain",
                               "fragment_size", "density", "failed"};
@@ -182,6 +182,7 @@ void FixCrushableVtk::write_frame()
       std::vector<crushable::VtuField> scalars;
       for (const char *name : kScalarNames) scalars.push_back({name, 1, {}});
       crushable::VtuField stress{"stress", 9, {}};
+      crushable::VtuField crack_damage{"crack_damage", 1, {}};    // column 16
       for (std::size_t e = 0; e < ne; ++e) {
         const double *r = &all_elements[kElementValues * e];
         std::array<long, 4> tet_points;
@@ -196,9 +197,11 @@ void FixCrushableVtk::write_frame()
         for (int s = 0; s < 8; ++s) scalars[s].values.push_back(f[s]);
         // columns 9-14: xx yy zz xy xz yz
         stress.values.insert(stress.values.end(), {f[8], f[11], f[12], f[11], f[9], f[13], f[12], f[13], f[10]});
+        crack_damage.values.push_back(f[15]);
       }
       for (auto &s : scalars) mesh.cell_fields.push_back(std::move(s));
       mesh.cell_fields.push_back(std::move(stress));
+      mesh.cell_fields.push_back(std::move(crack_damage));
       const std::string file = fmt::format("{}_{}.vtu", prefix, update->ntimestep);
       crushable::write_vtu(file, mesh, encoding);
       const auto slash = file.find_last_of('/');

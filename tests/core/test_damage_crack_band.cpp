@@ -423,6 +423,16 @@ TEST(CrackBand, OrientedCracksAreOrthogonalAndThreeFailThePoint)
   crushable::concrete_update(m, Mat3::Zero(), dt, t, st, extent);    // N8: failure the cycle after
   EXPECT_TRUE(st.failed);
   EXPECT_EQ(st.D, 1.0);
+  // the rubble's cracks close under compression before it carries pressure
+  ASSERT_GT(st.crack_strain, 0.0);
+  int k = 0;
+  while (st.crack_strain > 0.0 && k++ < 100000) {
+    crushable::concrete_update(m, -100.0 * Mat3::Identity(), dt, t, st, extent);
+    t += dt;
+    ASSERT_LE(st.p, 1e-6 * m.K_E) << "step " << k;
+  }
+  EXPECT_EQ(st.crack_strain, 0.0);
+  for (const double e : st.crack_opening) EXPECT_EQ(e, 0.0);
 }
 
 // cracks oriented: the cracks turn with the material (a rigid rotation carries the frame), and

@@ -6,7 +6,9 @@
 #include "compute.h"
 #include "modify.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -362,4 +364,51 @@ TEST_F(Fragments, CraterErrorsAreNamed)
   expect_error("compute bad all crushable/crater tet xmax damage 0", "damage must be in \\(0, 1\\]");
   command("compute bad all crushable/crater tet nowhere");
   expect_error("run 0 post no", "face group nowhere does not exist");
+}
+
+TEST_F(Fragments, AnOrientedCrackThroughABarSplitsItIntoPieces)
+{
+  // a SAC-7 bar 0.2 m long pulled from both ends at 3 m/s: each end's tensile wave carries about
+  // rho c v = 27 MPa, below the strength the DIF allows (at most 30.5 MPa); where the two meet, in the
+  // middle, the tension doubles and a crack opens normal to the bar. With cracks oriented the
+  // concrete on both sides of it is intact (D = 0, nothing failed), but the crack through the
+  // elements separates the bar into pieces.
+  command("units si");
+  command("atom_style sphere");
+  command("atom_modify map array");
+  command("boundary s s s");
+  command("newton on");
+  command("comm_modify vel yes cutoff 0.01");
+  command("crushable/read_mesh " CRUSHABLE_TEST_BINARY_DATA "/bar.msh");
+  command("fix tet crushable_elements crushable/tet material bar " CRUSHABLE_POTENTIALS
+          "/SAC7_oriented_cracks.crushable dt/safety 0.5");
+  command("fix nve crushable_nodes nve");
+  command("region left block INF 1e-4 INF INF INF INF units box");
+  command("region right block 0.1999 INF INF INF INF INF units box");
+  command("group left_end region left");
+  command("group right_end region right");
+  command("group left_nodes intersect left_end crushable_nodes");
+  command("group right_nodes intersect right_end crushable_nodes");
+  command("velocity left_nodes set -3 0 0");
+  command("velocity right_nodes set 3 0 0");
+  command("fix hold_left left_nodes setforce 0 0 0");
+  command("fix hold_right right_nodes setforce 0 0 0");
+  command("compute pieces all crushable/fragments tet pieces yes");
+  command("variable through atom f_tet[16]>0.95");
+  command("variable through_x atom (f_tet[16]>0.95)*x");
+  command("compute through crushable_elements reduce sum v_through v_through_x");
+  command("compute most crushable_elements reduce max f_tet[2] f_tet[8]");
+  command("thermo_style custom step c_pieces[7] c_through[1] c_most[1]");
+  command("run 0 post no");
+  EXPECT_EQ(equal_variable("c_pieces[7]"), 1.0) << "one bar before the crack";
+  command("run 400 post no");
+  const double through = equal_variable("c_through[1]");
+  std::printf("elements cracked through: %g, at mean x %.4f m; pieces %g\n", through,
+              equal_variable("c_through[2]") / std::max(through, 1.0), equal_variable("c_pieces[7]"));
+  ASSERT_GE(through, 1.0) << "no element cracked through";
+  // the crack is in the middle, where the waves met
+  EXPECT_NEAR(equal_variable("c_through[2]") / through, 0.1, 0.01);
+  EXPECT_EQ(equal_variable("c_most[1]"), 0.0) << "a crack leaves D = 0";
+  EXPECT_EQ(equal_variable("c_most[2]"), 0.0) << "nothing failed";
+  EXPECT_GE(equal_variable("c_pieces[7]"), 2.0) << "the crack separates the two halves";
 }

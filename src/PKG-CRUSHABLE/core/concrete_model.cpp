@@ -526,8 +526,14 @@ ConcreteUpdate concrete_update(const ConcreteParameters &m, const Mat3 &L, doubl
   const bool crack_band = m.damage_law == DamageLaw::crack_band;
   const bool oriented = crack_band && m.cracks == CrackDamage::oriented;
   double p_trial, vol_factor = 1.0;    // vol_factor: compaction's (and the cracks') scaling of F^E
-  // isotropic cracks close on the pressure here; oriented ones on their normal stress (below)
-  if (crack_band && !oriented && st.crack_strain > 0.0) vol_factor = close_cracks(m, c_trial, phi_old, st);
+  // isotropic cracks close on the pressure here; oriented ones on their normal stress (below), and
+  // like isotropic ones once the point has failed (rubble has no crack planes left)
+  if (crack_band && (!oriented || st.failed) && st.crack_strain > 0.0) {
+    const double open = st.crack_strain;
+    vol_factor = close_cracks(m, c_trial, phi_old, st);
+    if (oriented)
+      for (double &e : st.crack_opening) e *= st.crack_strain / open;
+  }
   const double c_eff = c_trial * vol_factor;
   if (compacted(m, phi_old)) {
     p_trial = compacted_pressure(m, vol_factor == 1.0 ? JE_trial : c_eff * c_eff * c_eff);

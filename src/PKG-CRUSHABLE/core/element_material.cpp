@@ -133,8 +133,7 @@ class ConcreteMaterial : public ElementMaterial {
     o.fragmentation_rate = v[kFragmentRate];
     o.fragmentation_start = v[kFragmentStart];
     o.failed = v[kFailed];
-    for (int i = 0; i < 3; ++i)
-      if (v[kCrackDamage + i] > kFailureDamage) o.cracked_through = 1.0;
+    o.crack_damage = std::max({v[kCrackDamage], v[kCrackDamage + 1], v[kCrackDamage + 2]});
     return o;
   }
   double sound_speed(const double *state) const override

@@ -27,8 +27,9 @@ struct PointScalars {
   double fragmentation_rate = 0.0;     // eps_dot of eq. (32): mean sqrt(D:D) while D > D_T (1/s)
   double fragmentation_start = -1.0;   // t_F, when D first exceeded D_T (s); < 0: not yet
   double failed = 0.0;            // 1 once failed
-  double cracked_through = 0.0;   // 1 once a crack has opened through the point (cracks oriented): it
-                                  // has not failed, but no longer holds its neighbours together
+  double crack_damage = 0.0;      // the largest damage d_i of the point's oriented cracks (concrete,
+                                  // cracks oriented); past 0.95 a crack is through the point: it has
+                                  // not failed, but no longer holds its neighbours together
 };
 
 class ElementMaterial {
