@@ -172,8 +172,8 @@ crushable_example(crushing_paper crushing/crushing.geo crushing/in.crushing crus
   "crushing ci at [0-9]+ us: .*sphere at [-0-9.]+ m/s.*Fig. 13 mass 2.0e-02 - 1.3e\\+00 kg: [0-9.]+"
   -var t_end 1000 -var tag ci -var concrete SAC7.crushable)
 # each damage law gives the small perforation's reference row to its printed digits (one rank,
-# 150 us; log.reference.perforation_small.np1 for crack_band, the default), and the verdict lines
-# say so: a change that moves either law's numbers shows here
+# 150 us; log.reference.perforation_small.np1 for crack_band with oriented cracks, the default),
+# and the verdict lines say so: a change that moves any law's numbers shows here
 add_test(NAME example_perforation_reference_row
          COMMAND ${CMAKE_BINARY_DIR}/bin/lmp -in ${EXAMPLES}/perforation/in.perforation -var mesh perforation_run.msh
                  -var tag reference -log none -echo none
@@ -181,7 +181,16 @@ add_test(NAME example_perforation_reference_row
 set_tests_properties(example_perforation_reference_row PROPERTIES
   FIXTURES_REQUIRED mesh_perforation
   ENVIRONMENT "OMP_NUM_THREADS=1"
-  PASS_REGULAR_EXPRESSION "Table 3: V_R 637\\.3 m/s \\| hole 29\\.6 mm \\| crater 89\\.9 mm \\| M_L 0\\.4262 kg \\| M 0\\.0524 kg.*result V_R: 637\\.3 m/s \\| experiment 854 \\| -25\\.4% \\| as known for the small mesh with damage crack_band.*result M_L: 0\\.4262 kg .* as known for the small mesh with damage crack_band"
+  PASS_REGULAR_EXPRESSION "Table 3: V_R 631\\.4 m/s \\| hole 23\\.0 mm \\| crater 58\\.1 mm \\| M_L 0\\.1748 kg \\| M 0\\.0459 kg.*result V_R: 631\\.4 m/s \\| experiment 854 \\| -26\\.1% \\| as known for the small mesh with.*\\[damage crack_band, cracks oriented \\(631\\.4\\)\\].*result M_L: 0\\.1748 kg .* as known for the small mesh with \\[damage crack_band, cracks oriented \\(0\\.175\\)\\]"
+  FAIL_REGULAR_EXPRESSION "CHECK FAILED|ERROR")
+add_test(NAME example_perforation_isotropic_reference_row
+         COMMAND ${CMAKE_BINARY_DIR}/bin/lmp -in ${EXAMPLES}/perforation/in.perforation -var mesh perforation_run.msh
+                 -var tag reference_isotropic -var concrete SAC7_crack_band.crushable -log none -echo none
+         WORKING_DIRECTORY ${TEST_BINARY_DATA})
+set_tests_properties(example_perforation_isotropic_reference_row PROPERTIES
+  FIXTURES_REQUIRED mesh_perforation
+  ENVIRONMENT "OMP_NUM_THREADS=1"
+  PASS_REGULAR_EXPRESSION "Table 3: V_R 637\\.3 m/s \\| hole 29\\.6 mm \\| crater 89\\.9 mm \\| M_L 0\\.4262 kg \\| M 0\\.0524 kg.*result V_R: 637\\.3 m/s \\| experiment 854 \\| -25\\.4% \\| as known for the small mesh with \\[damage crack_band \\(637\\.3\\)\\].*result M_L: 0\\.4262 kg .* as known for the small mesh with \\[damage crack_band \\(0\\.426\\)\\]"
   FAIL_REGULAR_EXPRESSION "CHECK FAILED|ERROR")
 add_test(NAME example_perforation_paper_reference_row
          COMMAND ${CMAKE_BINARY_DIR}/bin/lmp -in ${EXAMPLES}/perforation/in.perforation -var mesh perforation_run.msh
@@ -190,7 +199,7 @@ add_test(NAME example_perforation_paper_reference_row
 set_tests_properties(example_perforation_paper_reference_row PROPERTIES
   FIXTURES_REQUIRED mesh_perforation
   ENVIRONMENT "OMP_NUM_THREADS=1"
-  PASS_REGULAR_EXPRESSION "Table 3: V_R 625\\.8 m/s \\| hole 27\\.1 mm \\| crater 111\\.1 mm \\| M_L 0\\.6368 kg \\| M 0\\.0412 kg.*result V_R: 625\\.8 m/s \\| experiment 854 \\| -26\\.7% \\| as known for the small mesh with damage paper.*result M_L: 0\\.6368 kg .* as known for the small mesh with damage paper"
+  PASS_REGULAR_EXPRESSION "Table 3: V_R 625\\.8 m/s \\| hole 27\\.1 mm \\| crater 111\\.1 mm \\| M_L 0\\.6368 kg \\| M 0\\.0412 kg.*result V_R: 625\\.8 m/s \\| experiment 854 \\| -26\\.7% \\| as known for the small mesh with \\[damage paper \\(625\\.8\\)\\].*result M_L: 0\\.6368 kg .* as known for the small mesh with \\[damage paper \\(0\\.637\\)\\]"
   FAIL_REGULAR_EXPRESSION "CHECK FAILED|ERROR")
 
 # Taylor test of 4340 steel at 208 m/s (Johnson and Cook 1983) on the 0.5 mm mesh: final length within
