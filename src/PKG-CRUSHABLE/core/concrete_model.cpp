@@ -229,6 +229,28 @@ bool largest_eigenvalue_at_most(const Mat3 &S, double x)
          A.determinant() >= 0.0;
 }
 
+// T_dyn = T DIF(rate) of damage crack_band, with the rate a loading-history one: the mean largest
+// principal stretch rate since this tension began (the instantaneous rate falls to zero at each
+// pulse's peak); out of tension the history restarts. Once the point has cracked, the strength is
+// the one of the loading rate at which cracking began: within the band the rate then localises
+// (v / h), and a strength following it would harden the crack that formed and push the cracking
+// into its neighbours. Meaningless out of tension before the point has cracked.
+double dynamic_tensile_strength(const ConcreteParameters &m, const Mat3 &Drate, double dt, bool tension,
+                                ConcreteState &st)
+{
+  if (!tension) {
+    st.tension_strain = 0.0;
+    st.tension_time = 0.0;
+    return st.crack_strength;
+  }
+  Eigen::SelfAdjointEigenSolver<Mat3> rate;
+  rate.computeDirect(Drate, Eigen::EigenvaluesOnly);
+  st.tension_strain += std::max(rate.eigenvalues()(2), 0.0) * dt;
+  st.tension_time += dt;
+  return st.crack_strength > 0.0 ? st.crack_strength
+                                 : m.T_bar * m.sigma_0 * tensile_dif(m, st.tension_strain / st.tension_time);
+}
+
 Crack open_crack(const ConcreteParameters &m, const Mat3 &Drate, double dt, double p_trial, const Mat3 &s_trial,
                  double G_D, double c, double phi, double D_old, const PointExtent &extent, ConcreteState &st)
 {
@@ -237,21 +259,9 @@ Crack open_crack(const ConcreteParameters &m, const Mat3 &Drate, double dt, doub
   out.s = s_trial;
   const bool principal = m.tension_cutoff == TensionCutoff::principal;
   const Mat3 sigma = s_trial - p_trial * Mat3::Identity();
-  if (principal ? largest_eigenvalue_at_most(sigma, 0.0) : !(p_trial < 0.0)) {    // no tension
-    st.tension_strain = 0.0;
-    st.tension_time = 0.0;
-    return out;
-  }
-  Eigen::SelfAdjointEigenSolver<Mat3> rate;
-  rate.computeDirect(Drate, Eigen::EigenvaluesOnly);
-  st.tension_strain += std::max(rate.eigenvalues()(2), 0.0) * dt;
-  st.tension_time += dt;
-  // the strength is the one of the loading rate at which cracking began: within the band the
-  // rate then localises (v / h), and a strength following it would harden the crack that formed
-  // and push the cracking into its neighbours
-  const double T_dyn = st.crack_strength > 0.0
-                           ? st.crack_strength
-                           : m.T_bar * m.sigma_0 * tensile_dif(m, st.tension_strain / st.tension_time);
+  const bool in_tension = principal ? !largest_eigenvalue_at_most(sigma, 0.0) : p_trial < 0.0;
+  const double T_dyn = dynamic_tensile_strength(m, Drate, dt, in_tension, st);
+  if (!in_tension) return out;
   const double T_cut = T_dyn * (1.0 - D_old);
   if (principal ? largest_eigenvalue_at_most(sigma, T_cut) : !(-p_trial > T_cut)) return out;
   // the point cracks: the tension t and the crack normal n
@@ -359,19 +369,8 @@ Crack open_oriented_cracks(const ConcreteParameters &m, const Mat3 &Drate, doubl
   out.s = s_trial;
   Mat3 sigma = s_trial - p_trial * Mat3::Identity();
   const bool tension = !largest_eigenvalue_at_most(sigma, 0.0);
-  if (!tension) {
-    st.tension_strain = 0.0;
-    st.tension_time = 0.0;
-    if (!has_crack_frame(st) || st.crack_strain <= 0.0) return out;    // nothing to open or close
-  } else {
-    Eigen::SelfAdjointEigenSolver<Mat3> rate;
-    rate.computeDirect(Drate, Eigen::EigenvaluesOnly);
-    st.tension_strain += std::max(rate.eigenvalues()(2), 0.0) * dt;
-    st.tension_time += dt;
-  }
-  const double T_dyn = st.crack_strength > 0.0
-                           ? st.crack_strength
-                           : m.T_bar * m.sigma_0 * tensile_dif(m, st.tension_strain / st.tension_time);
+  const double T_dyn = dynamic_tensile_strength(m, Drate, dt, tension, st);
+  if (!tension && (!has_crack_frame(st) || st.crack_strain <= 0.0)) return out;    // nothing to open or close
   const double T_intact = T_dyn * (1.0 - D_old);    // the cut-off of a direction without a crack
   if (!has_crack_frame(st)) {
     if (largest_eigenvalue_at_most(sigma, T_intact)) return out;
