@@ -251,10 +251,11 @@ add_test(NAME template_post_processing
                  --types 5 --out template_np1 --no-plots
          WORKING_DIRECTORY ${TEST_BINARY_DATA})
 set_tests_properties(template_post_processing PROPERTIES FIXTURES_REQUIRED template_outputs)
-# the records: one every 2.5 us to 15 us (6), and one at the end of the run unless its last step is
-# the 15 us one (the halt is checked every 10 steps, so that depends on the time steps): 6 or 7
+# the records: one every 2.5 us to 15 us (6), and one at the end of the run (15.06 us: the halt is
+# checked every 10 steps, after the 15 us one); a change of the time steps that moves the end onto
+# the 15 us record shows here as 6
 set_tests_properties(template_post_processing PROPERTIES
-  PASS_REGULAR_EXPRESSION "snapshot used: step [0-9]+, time 1\\.5[0-9]*e-05 s, [0-9]+ particle rows.*the last of (6|7) snapshots")
+  PASS_REGULAR_EXPRESSION "snapshot used: step [0-9]+, time 1\\.5[0-9]*e-05 s, [0-9]+ particle rows.*the last of 7 snapshots")
 
 # ---- the material figures (doc/materials.md): the script runs, and compaction dissipates (27) ----
 add_test(NAME material_figures
