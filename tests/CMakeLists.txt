@@ -38,6 +38,7 @@ endfunction()
 add_executable(test_core
   core/test_concrete_model.cpp
   core/test_concrete_parameters.cpp
+  core/test_crack_friction.cpp
   core/test_damage_crack_band.cpp
   core/test_deformation_history.cpp
   core/test_energy_guard.cpp

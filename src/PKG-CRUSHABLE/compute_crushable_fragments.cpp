@@ -36,6 +36,7 @@
 #include "fix_crushable_tet.h"
 
 #include "core/concrete_model.h"
+#include "core/crack_planes.h"
 #include "core/element_material.h"
 #include "core/fragments.h"
 
@@ -116,7 +117,7 @@ ComputeCrushableFragments::ComputeCrushableFragments(LAMMPS *lmp, int narg, char
   }
   vector_flag = 1;
   size_vector = 8;
-  comm_forward = 2;
+  comm_forward = kParts + 2 + 6;    // labels of the parts, broken, the cracks through (two at most)
   extvector = 0;
   vector = new double[size_vector];
   array_flag = 1;
@@ -230,28 +231,36 @@ void ComputeCrushableFragments::compute_array()
   totals(vector);
 }
 
-// Intact pieces: each unconverted element of the group starts with its own tag as label; labels
-// flow to the lowest across every face whose two elements have neither failed nor been cracked
-// through (a crack open through an element separates what lies on its two sides), with the ghosts'
-// labels refreshed by forward communication, until no label changes on any rank. Then each piece's
-// mass and momentum are summed over the ranks.
+// Intact pieces: an element split by k cracks through it (cracks oriented) is 2^k parts, each with
+// its own label, starting at 4 tag + part; an element without a crack through is one part. Across
+// every face, the part of each element on the other's side (crack_side, from centre to centre)
+// takes the lower label of the two: a crack through an element keeps what lies on its two sides
+// apart, while each side stays joined to its own neighbours. Failed elements join nothing. Ghosts'
+// labels are refreshed by forward communication until no label changes on any rank. Then each
+// piece's mass and momentum are summed over the ranks (an element's parts share its mass evenly).
 std::vector<ComputeCrushableFragments::Piece> ComputeCrushableFragments::find_pieces()
 {
   const auto conn = CrushableMesh::find_connectivity(lmp, false);
   const int elements_bit = group->bitmask[group->find(CrushableMesh::kElementsGroup)];
   const int nall = atom->nlocal + atom->nghost;
-  label.assign(nall, 0.0);
+  label.assign(static_cast<std::size_t>(nall) * kParts, 0.0);
   broken.assign(nall, 1.0);
+  cracks.assign(nall, crushable::ThroughCracks{});
   auto is_element = [&](int i) { return (atom->mask[i] & groupbit) && (atom->mask[i] & elements_bit); };
   for (int i = 0; i < atom->nlocal; ++i)
     if (is_element(i)) {
-      label[i] = static_cast<double>(atom->tag[i]);
-      const crushable::PointScalars sc = elements->carrier_scalars(i);
-      broken[i] = sc.failed > 0.5 || sc.crack_damage > crushable::kFailureDamage ? 1.0 : 0.0;
+      cracks[i] = elements->carrier_through_cracks(i);
+      broken[i] = elements->carrier_scalars(i).failed > 0.5 || cracks[i].count > 2 ? 1.0 : 0.0;
+      for (int k = 0; k < (1 << cracks[i].count) && k < kParts; ++k)
+        label[i * kParts + k] = kParts * static_cast<double>(atom->tag[i]) + k;
     }
   comm_values = 2;
   comm->forward_comm(this);
   comm_values = 1;
+  double **x = atom->x;
+  auto side = [&](int a, int b) {    // the part of a that touches b
+    return crushable::crack_side(cracks[a], crushable::Vec3(x[b][0] - x[a][0], x[b][1] - x[a][1], x[b][2] - x[a][2]));
+  };
   while (true) {
     int changed = 0, any = 0;
     for (int i = 0; i < atom->nlocal; ++i) {
@@ -259,9 +268,11 @@ std::vector<ComputeCrushableFragments::Piece> ComputeCrushableFragments::find_pi
       for (int k = 0; k < 4; ++k) {
         const int tag_n = atom->iarray[conn.faces][i][k];
         const int n = tag_n > 0 ? atom->map(tag_n) : -1;
-        if (n < 0 || !is_element(n) || broken[n] > 0.5 || label[n] == 0.0) continue;
-        if (label[n] < label[i]) {
-          label[i] = label[n];
+        if (n < 0 || !is_element(n) || broken[n] > 0.5) continue;
+        const double there = label[n * kParts + side(n, i)];
+        double &here = label[i * kParts + side(i, n)];
+        if (there != 0.0 && there < here) {
+          here = there;
           changed = 1;
         }
       }
@@ -276,15 +287,19 @@ std::vector<ComputeCrushableFragments::Piece> ComputeCrushableFragments::find_pi
   double **v = atom->v;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!is_element(i)) continue;
-    const double m = elements->carrier_mass(i);
-    auto &q = mine[label[i]];
-    q[0] += m;
-    for (int d = 0; d < 3; ++d) q[1 + d] += m * v[i][d];
-    for (std::size_t g = 0; g < mirror_bits.size(); ++g)
-      for (int k = 0; k < 4; ++k) {
-        const int n = atom->map(atom->iarray[conn.nodes][i][k]);    // nodes are local or ghosts (comm cutoff)
-        if (n >= 0 && (atom->mask[n] & mirror_bits[g])) q[4 + g] = 1.0;
-      }
+    const int parts = broken[i] > 0.5 ? 1 : 1 << cracks[i].count;
+    const double m = elements->carrier_mass(i) / parts;
+    for (int part = 0; part < parts; ++part) {
+      // a broken element is a piece of its own (label 0 would merge them all: its tag instead)
+      auto &q = mine[broken[i] > 0.5 ? kParts * static_cast<double>(atom->tag[i]) : label[i * kParts + part]];
+      q[0] += m;
+      for (int d = 0; d < 3; ++d) q[1 + d] += m * v[i][d];
+      for (std::size_t g = 0; g < mirror_bits.size(); ++g)
+        for (int k = 0; k < 4; ++k) {
+          const int n = atom->map(atom->iarray[conn.nodes][i][k]);    // nodes are local or ghosts (comm cutoff)
+          if (n >= 0 && (atom->mask[n] & mirror_bits[g])) q[4 + g] = 1.0;
+        }
+    }
   }
   std::vector<double> flat;
   for (const auto &e : mine) {
@@ -322,8 +337,14 @@ int ComputeCrushableFragments::pack_forward_comm(int n, int *list, double *buf, 
 {
   int m = 0;
   for (int k = 0; k < n; ++k) {
-    buf[m++] = label[list[k]];
-    if (comm_values == 2) buf[m++] = broken[list[k]];
+    const int i = list[k];
+    for (int part = 0; part < kParts; ++part) buf[m++] = label[i * kParts + part];
+    if (comm_values == 2) {
+      buf[m++] = broken[i];
+      buf[m++] = cracks[i].count;
+      for (int c = 0; c < 2; ++c)
+        for (int d = 0; d < 3; ++d) buf[m++] = cracks[i].normal[c][d];
+    }
   }
   return m;
 }
@@ -331,8 +352,13 @@ int ComputeCrushableFragments::pack_forward_comm(int n, int *list, double *buf, 
 void ComputeCrushableFragments::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
-  for (int k = first; k < first + n; ++k) {
-    label[k] = buf[m++];
-    if (comm_values == 2) broken[k] = buf[m++];
+  for (int i = first; i < first + n; ++i) {
+    for (int part = 0; part < kParts; ++part) label[i * kParts + part] = buf[m++];
+    if (comm_values == 2) {
+      broken[i] = buf[m++];
+      cracks[i].count = static_cast<int>(buf[m++]);
+      for (int c = 0; c < 2; ++c)
+        for (int d = 0; d < 3; ++d) cracks[i].normal[c][d] = buf[m++];
+    }
   }
 }

@@ -13,6 +13,8 @@ ComputeStyle(crushable/fragments,ComputeCrushableFragments);
 
 #include "compute.h"
 
+#include "core/crack_planes.h"
+
 #include <string>
 #include <vector>
 
@@ -38,8 +40,11 @@ class ComputeCrushableFragments : public Compute {
   void totals(double *out);       // the values of the vector
   // intact pieces (keyword pieces): connected groups of unconverted elements
   bool pieces;
-  std::vector<double> label, broken;    // per local+ghost carrier: piece label (lowest tag), failed
-  int comm_values;                      // what the forward communication carries: 1 label, 2 both
+  // per local+ghost carrier: the labels of its parts (kParts each), failed, the cracks through it
+  static constexpr int kParts = 4;    // an element not failed has at most two cracks through: 4 parts
+  std::vector<double> label, broken;
+  std::vector<crushable::ThroughCracks> cracks;
+  int comm_values;    // what the forward communication carries: 1 labels, 2 all
   std::vector<int> mirror_bits;         // group bits of the symmetry planes' nodes (keyword mirror)
   static constexpr std::size_t kMaxMirrors = 3;
   struct Piece {

@@ -35,6 +35,7 @@ FixStyle(crushable/tet,FixCrushableTet);
 namespace crushable {
 class ElementMaterial;
 struct PointScalars;
+struct ThroughCracks;
 }
 
 namespace LAMMPS_NS {
@@ -138,6 +139,7 @@ class FixCrushableTet : public Fix {
 
   // ---- for the fragment computes: the scalars of element or particle i ----
   crushable::PointScalars carrier_scalars(int i) const;
+  crushable::ThroughCracks carrier_through_cracks(int i) const;    // the cracks through element i
   double reference_density(int i) const;
   // Step at which particle i was made (-1: an element).
   bigint conversion_step(int i) const { return static_cast<bigint>(state[i][kConversionStep]); }

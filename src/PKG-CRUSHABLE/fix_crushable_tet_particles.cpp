@@ -21,6 +21,11 @@ crushable::PointScalars FixCrushableTet::carrier_scalars(int i) const
   return bodies[static_cast<int>(state[i][kMaterial]) - 1].material->scalars(&state[i][kHeader]);
 }
 
+crushable::ThroughCracks FixCrushableTet::carrier_through_cracks(int i) const
+{
+  return bodies[static_cast<int>(state[i][kMaterial]) - 1].material->through_cracks(&state[i][kHeader]);
+}
+
 double FixCrushableTet::reference_density(int i) const
 {
   return bodies[static_cast<int>(state[i][kMaterial]) - 1].material->reference_density();

@@ -169,4 +169,18 @@ TEST(ConcreteParameters, CrackBandCrossChecks)
               HasSubstr("'cracks oriented' needs 'tension_cutoff principal'"));
   EXPECT_THAT(error_of(sac7_with("damage      paper ", "damage      paper x\ncracks oriented x\n#")),
               HasSubstr("cracks belongs to 'damage crack_band'"));
+  // friction: none by default, hjc on request with either cracks, closed_cracks only with oriented
+  // ones; not with the paper's law, whose failure rule leaves failed points no deviatoric stress
+  EXPECT_EQ(crack_band_params(crack_band_with("G_F ", "G_F ")).friction, crushable::Friction::none);
+  EXPECT_EQ(crack_band_params(crack_band_with("G_F ", "friction hjc x\nG_F ")).friction, crushable::Friction::hjc);
+  EXPECT_EQ(crack_band_params(crack_band_with("tension_cutoff principal",
+                                              "cracks oriented x\nfriction closed_cracks x\ntension_cutoff principal"))
+                .friction,
+            crushable::Friction::closed_cracks);
+  EXPECT_THAT(error_of(crack_band_with("G_F ", "friction closed_cracks x\nG_F ")),
+              HasSubstr("'friction closed_cracks' needs 'cracks oriented'"));
+  EXPECT_THAT(error_of(crack_band_with("G_F ", "friction sand x\nG_F ")),
+              HasSubstr("'friction' must be one of: none, closed_cracks, hjc"));
+  EXPECT_THAT(error_of(sac7_with("damage      paper ", "damage      paper x\nfriction hjc x\n#")),
+              HasSubstr("friction belongs to 'damage crack_band'"));
 }

@@ -48,17 +48,30 @@ const char *name_of(crushable::TensionCutoff c) { return c == crushable::Tension
 constexpr crushable::CrackDamage kCrackModes[] = {crushable::CrackDamage::isotropic, crushable::CrackDamage::oriented};
 const char *name_of(crushable::CrackDamage c) { return c == crushable::CrackDamage::isotropic ? "isotropic" : "oriented"; }
 
-// The laws' variants: both cut-offs with isotropic cracks, and the principal one with oriented cracks
-std::vector<ConcreteParameters> all_variants()
+// The laws' variants: both cut-offs with isotropic cracks, and the principal one with oriented
+// cracks, each without friction; with friction (hjc for each, closed_cracks for oriented cracks)
+// only where a test says so (it changes what a failed point carries)
+std::vector<ConcreteParameters> all_variants(bool with_friction = false)
 {
   std::vector<ConcreteParameters> out;
   for (const auto cutoff : kCutoffs) out.push_back(crack_band(cutoff));
   out.push_back(crack_band(crushable::CrackDamage::oriented));
+  if (with_friction) {
+    const std::size_t n = out.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      out.push_back(out[k]);
+      out.back().friction = crushable::Friction::hjc;
+    }
+    out.push_back(crack_band(crushable::CrackDamage::oriented));
+    out.back().friction = crushable::Friction::closed_cracks;
+  }
   return out;
 }
 std::string name_of(const ConcreteParameters &m)
 {
-  return std::string(name_of(m.tension_cutoff)) + ", " + name_of(m.cracks);
+  return std::string(name_of(m.tension_cutoff)) + ", " + name_of(m.cracks) +
+      (m.friction == crushable::Friction::hjc ? ", friction hjc"
+                                               : m.friction == crushable::Friction::closed_cracks ? ", friction closed_cracks" : "");
 }
 
 // A crack has gone through the point: it failed (isotropic cracks raise D to 1) or one of its
@@ -267,8 +280,8 @@ TEST(CrackBand, CrackThroughABarDissipatesGFPerAreaAtTwoElementSizes)
 TEST(CrackBand, SecondLawAlongRandomHistories)
 {
   // no dissipation term is ever negative, D never decreases, theta never falls, and the open
-  // cracks never have negative volume
-  for (const auto &m : all_variants()) {
+  // cracks never have negative volume; friction's slip only dissipates
+  for (const auto &m : all_variants(true)) {
     std::mt19937 gen(2027);
     std::normal_distribution<double> n(0.0, 1.0);
     std::uniform_real_distribution<double> size(0.2e-3, 20e-3);

@@ -1,9 +1,11 @@
 // Fragment statistics (core/fragments.h): the paper's own identities (53)-(57) and the bookkeeping of
 // the energetic theory (reading notes N4, N5, N11 of doc/paper_notes.md).
+#include "core/crack_planes.h"
 #include "core/fragments.h"
 
 #include "gtest/gtest.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -148,4 +150,30 @@ TEST(Fragments, MixedCloudCountsSumOfMassOverFragmentMass)
   double sum = 0.0;
   for (double x : f) sum += x;
   EXPECT_NEAR(sum, 1.0, 1e-15);
+}
+
+// A crack through a point splits it in two halves along its normal, two cracks in four quarters:
+// neighbours on the same side of every crack touch the same part, the others another one.
+TEST(Fragments, CracksThroughAPointSplitItIntoHalvesAndQuarters)
+{
+  using crushable::Vec3;
+  crushable::ThroughCracks none, one, two;
+  one.count = 1;
+  one.normal[0] = Vec3::UnitX();
+  two.count = 2;
+  two.normal[0] = Vec3::UnitX();
+  two.normal[1] = Vec3::UnitY();
+  const Vec3 ahead(1, 0.2, 0), behind(-1, 0.3, 0.1), aside(0.1, 1, 0), below(0.2, -1, 0);
+  for (const Vec3 &r : {ahead, behind, aside, below}) EXPECT_EQ(crushable::crack_side(none, r), 0);
+  // one crack across x: ahead and aside are beyond it, behind is not
+  EXPECT_NE(crushable::crack_side(one, ahead), crushable::crack_side(one, behind));
+  EXPECT_EQ(crushable::crack_side(one, ahead), crushable::crack_side(one, aside));
+  EXPECT_EQ(crushable::crack_side(one, aside), crushable::crack_side(one, below));
+  // a second across y separates aside from below; the four directions touch the four quarters
+  EXPECT_NE(crushable::crack_side(two, aside), crushable::crack_side(two, below));
+  const Vec3 back_below(-1, -1, 0);
+  std::vector<int> parts;
+  for (const Vec3 &r : {ahead, behind, below, back_below}) parts.push_back(crushable::crack_side(two, r));
+  std::sort(parts.begin(), parts.end());
+  EXPECT_EQ(parts, (std::vector<int>{0, 1, 2, 3}));
 }

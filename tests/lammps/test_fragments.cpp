@@ -394,6 +394,7 @@ TEST_F(Fragments, AnOrientedCrackThroughABarSplitsItIntoPieces)
   command("fix hold_left left_nodes setforce 0 0 0");
   command("fix hold_right right_nodes setforce 0 0 0");
   command("compute pieces all crushable/fragments tet pieces yes");
+
   command("variable through atom f_tet[16]>0.95");
   command("variable through_x atom (f_tet[16]>0.95)*x");
   command("compute through crushable_elements reduce sum v_through v_through_x");
@@ -401,14 +402,28 @@ TEST_F(Fragments, AnOrientedCrackThroughABarSplitsItIntoPieces)
   command("thermo_style custom step c_pieces[7] c_through[1] c_most[1]");
   command("run 0 post no");
   EXPECT_EQ(equal_variable("c_pieces[7]"), 1.0) << "one bar before the crack";
+  // pieces by mass, in fractions of the bar's (the nodes have their masses once the fix has run):
+  // below 0.1, 0.1-0.3, above 0.3 (a half)
+  command("variable m_bar equal mass(crushable_nodes)");
+  command("compute halves all crushable/fragments tet pieces yes bins 0 $(0.1*v_m_bar) $(0.3*v_m_bar) "
+          "$(1.1*v_m_bar)");
   command("run 400 post no");
   const double through = equal_variable("c_through[1]");
   std::printf("elements cracked through: %g, at mean x %.4f m; pieces %g\n", through,
               equal_variable("c_through[2]") / std::max(through, 1.0), equal_variable("c_pieces[7]"));
   ASSERT_GE(through, 1.0) << "no element cracked through";
-  // the crack is in the middle, where the waves met
+  // the cracks lie about the middle, where the waves first meet
   EXPECT_NEAR(equal_variable("c_through[2]") / through, 0.1, 0.01);
   EXPECT_EQ(equal_variable("c_most[1]"), 0.0) << "a crack leaves D = 0";
   EXPECT_EQ(equal_variable("c_most[2]"), 0.0) << "nothing failed";
   EXPECT_GE(equal_variable("c_pieces[7]"), 2.0) << "the crack separates the two halves";
+  // an element cracked through is split, not isolated: each side of its crack stays with the
+  // segment of the bar on that side. The bar cracks across in a few planes (the waves reflected
+  // from the pulled ends meet more than once), and the segments between them hold the mass:
+  // pieces lighter than 0.1 of the bar hold less than 2% of it (the 62 elements cracked through,
+  // each a crumb of its own if it were isolated, are 62 of the bar's 1 543 elements)
+  const double crumbs = equal_variable("c_halves[1][3]");
+  std::printf("mass in pieces below 0.1 of the bar: %.4f, 0.1-0.3: %.4f, above 0.3: %.4f\n", crumbs,
+              equal_variable("c_halves[2][3]"), equal_variable("c_halves[3][3]"));
+  EXPECT_LT(crumbs, 0.02);
 }

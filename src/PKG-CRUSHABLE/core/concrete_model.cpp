@@ -352,6 +352,44 @@ void scale_crack_shear(Mat3 &s, const Mat3 &Q, const std::array<double, 3> &fact
   s = Q * f * Q.transpose();
 }
 
+// friction hjc: the cracks closed (no opening) with compression across them at the step's
+// start. Their faces are pressed together and stick: the shear across their planes grows elastically.
+std::array<bool, 3> pressed_closed_cracks(const Mat3 &sigma, const ConcreteState &st)
+{
+  std::array<bool, 3> out{false, false, false};
+  const Mat3 Q = crack_frame(st);
+  for (int i = 0; i < 3; ++i)
+    out[i] = st.crack_damage[i] > 0.0 && !(st.crack_opening[i] > 0.0) && Q.col(i).dot(sigma * Q.col(i)) < 0.0;
+  return out;
+}
+
+// friction hjc: the shear traction across a closed crack's plane, |(s n)_t|, is at most
+// (1 - d) tau(D) + d tau(1): its intact ligament (area fraction 1 - d) holds HJC's shear strength
+// tau(D) = (20)/sqrt(3), its crack faces slide on that of fully damaged concrete, B P*^N (the
+// strength HJC leaves comminuted concrete: friction that grows with the pressure). The shear above
+// it slips; the slip strain, deviatoric, is returned (its work heats, as plastic flow's does).
+Mat3 slip_on_closed_cracks(const ConcreteParameters &m, double p, double D, double eps_dot, double G_D, const Mat3 &Q,
+                           const std::array<bool, 3> &sticking, const ConcreteState &st, Mat3 &s)
+{
+  const double tau_intact = hjc_flow_stress(m, p, D, eps_dot) / std::sqrt(3.0);
+  const double tau_rubble = hjc_flow_stress(m, p, 1.0, eps_dot) / std::sqrt(3.0);
+  Mat3 f = Q.transpose() * s * Q;
+  const Mat3 f_stuck = f;
+  for (int i = 0; i < 3; ++i) {
+    if (!sticking[i]) continue;
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    const double tau = std::hypot(f(i, j), f(i, k));
+    const double cap = (1.0 - st.crack_damage[i]) * tau_intact + st.crack_damage[i] * tau_rubble;
+    if (!(tau > cap)) continue;
+    const double r = cap / tau;
+    f(i, j) = f(j, i) = r * f(i, j);
+    f(i, k) = f(k, i) = r * f(i, k);
+  }
+  if (f == f_stuck) return Mat3::Zero();
+  s = Q * f * Q.transpose();
+  return G_D > 0.0 ? Mat3(Q * (f_stuck - f) * Q.transpose() / (2.0 * G_D)) : Mat3::Zero();
+}
+
 // cracks oriented: the tensile cut-off and crack-band softening of open_crack, per crack. The first
 // crack opens normal to the largest principal stress when it passes T_dyn (1 - D); the frame of the
 // principal directions then stays in the material (fixed orthogonal cracks, as in smeared fixed-crack
@@ -547,16 +585,24 @@ ConcreteUpdate concrete_update(const ConcreteParameters &m, const Mat3 &L, doubl
     }
   }
   // ---- deviatoric trial: rate form (58) with the damaged shear modulus ----
-  const double G_D = m.G * (1.0 - D_old);
+  // friction hjc: a failed point is rubble that, pressed, resists shear with the intact modulus up to
+  // (20) at D = 1, B P*^N: HJC's strength of fully damaged concrete (Holmquist et al. 1993 keep it;
+  // the paper's failure rule, N8, drops it)
+  const bool rubble = st.failed && m.friction == Friction::hjc;
+  const double G_D = rubble ? m.G : m.G * (1.0 - D_old);
   const Mat3 R = spin_rotation(W, dt);
   Mat3 s_increment = 2.0 * G_D * dt * Ddev;
   // cracks oriented: the frame turns with the material; a crack's plane takes shear at G_D (1 - d)
   const bool cracked = oriented && has_crack_frame(st);
   std::array<double, 3> retention_old{1.0, 1.0, 1.0};
+  std::array<bool, 3> sticking{false, false, false};    // friction hjc: closed and pressed
   if (cracked) {
     st.crack_normal1 = R * st.crack_normal1;
     st.crack_normal2 = R * st.crack_normal2;
     for (int i = 0; i < 3; ++i) retention_old[i] = 1.0 - st.crack_damage[i];
+    if (m.friction != Friction::none) sticking = pressed_closed_cracks(R * st.s * R.transpose() - p_old * Mat3::Identity(), st);
+    for (int i = 0; i < 3; ++i)
+      if (sticking[i]) retention_old[i] = 1.0;    // its faces stick until friction gives (below)
     scale_crack_shear(s_increment, crack_frame(st), retention_old);
   }
   Mat3 s = R * st.s * R.transpose() + s_increment;
@@ -572,15 +618,24 @@ ConcreteUpdate concrete_update(const ConcreteParameters &m, const Mat3 &L, doubl
   }
   // cracks oriented: the shear the cracks' planes can no longer carry, as (58) scales the deviator
   bool all_cracks_through = false;
+  double slip_work = 0.0;    // friction hjc: the friction's work on the closed cracks
   if (oriented && has_crack_frame(st) && !st.failed) {
     std::array<double, 3> ratio;
     all_cracks_through = true;
     for (int i = 0; i < 3; ++i) {
       const double r_new = 1.0 - st.crack_damage[i];
       ratio[i] = retention_old[i] > 0.0 ? r_new / retention_old[i] : 0.0;
+      // a sticking crack that opened in this step loses its friction: back to 1 - d
+      if (sticking[i]) ratio[i] = st.crack_opening[i] > 0.0 ? r_new : 1.0;
       all_cracks_through = all_cracks_through && st.crack_damage[i] > kFailureDamage;
     }
     scale_crack_shear(s, crack_frame(st), ratio);
+    for (int i = 0; i < 3; ++i) sticking[i] = sticking[i] && !(st.crack_opening[i] > 0.0);
+    if (sticking[0] || sticking[1] || sticking[2]) {
+      const Mat3 slip = slip_on_closed_cracks(m, p_trial, D_old, eps_dot, G_D, crack_frame(st), sticking, st, s);
+      crack.shear += slip;
+      slip_work = ddot(s, slip);
+    }
   }
   const double p_new = st.failed ? std::max(p_trial, 0.0) : p_trial;
 
@@ -591,13 +646,15 @@ ConcreteUpdate concrete_update(const ConcreteParameters &m, const Mat3 &L, doubl
   // below min(A (1 - D), S_max) sigma_0 (20) cannot yield under compression (the B term and the
   // rate factor only raise the flow stress): such steps skip its pow and log
   const bool below_floor = !st.failed && p_new >= 0.0 && q <= std::min(m.A * (1.0 - D_old), m.S_max) * m.sigma_0;
-  const double Y = st.failed ? 0.0 : (below_floor ? q : hjc_flow_stress(m, p_new, D_old, eps_dot));
+  const double Y_failed = rubble && p_new > 0.0 ? hjc_flow_stress(m, p_new, 1.0, eps_dot) : 0.0;
+  const double Y = st.failed ? Y_failed : (below_floor ? q : hjc_flow_stress(m, p_new, D_old, eps_dot));
   if (q > Y && q > 0.0) {
     flow = (1.5 / q) * s;
     dlambda = G_D > 0.0 ? (q - Y) / (3.0 * G_D) : 0.0;
     s *= Y / q;
     out.plastic_work = Y * dlambda;    // (25): sigma_hat : L_hat^D dt = sigma_eq d lambda
   }
+  out.plastic_work += slip_work;    // friction on closed cracks heats like plastic flow
 
   // ---- damage (21), N3: plastic term with the confinement bracket, tensile term in tension ----
   // C7: with tension_peak_only the tensile term counts only tension beyond the deepest reached so
@@ -619,8 +676,8 @@ ConcreteUpdate concrete_update(const ConcreteParameters &m, const Mat3 &L, doubl
   }
   const double D_new = std::min(1.0, D_old + dD);
   // last term of (58): the deviator scales with 1 - D
-  s *= D_old < 1.0 ? (1.0 - D_new) / (1.0 - D_old) : 0.0;
-  if (D_new >= 1.0) {
+  if (!rubble) s *= D_old < 1.0 ? (1.0 - D_new) / (1.0 - D_old) : 0.0;
+  if (D_new >= 1.0 && !rubble) {
     st.failed = true;    // failed material: no deviatoric stress, no tension (N8)
     s.setZero();
   }
@@ -687,7 +744,8 @@ ConcreteUpdate concrete_update(const ConcreteParameters &m, const Mat3 &L, doubl
 
   out.sigma = s - st.p * Mat3::Identity();
   const double K_t = std::max(vol.K_t, m.K_E);
-  out.sound_speed = std::sqrt((K_t + 4.0 / 3.0 * m.G * (1.0 - D_new)) / rho);
+  const double G_wave = rubble ? m.G : m.G * (1.0 - D_new);
+  out.sound_speed = std::sqrt((K_t + 4.0 / 3.0 * G_wave) / rho);
   out.reliable = JE > 0.0 && std::isfinite(st.p) && std::isfinite(st.theta) && out.sigma.allFinite();
   return out;
 }

@@ -60,7 +60,11 @@ const ModelSchema &concrete_schema()
         "damage crack_band's tensile cut-off: on the largest principal stress, or on the mean tension -p (HJC)"},
        {"cracks", {"isotropic", "oriented"}, "isotropic",
         "damage crack_band's cracks: their damage is the point's scalar D (isotropic), or each of up to three "
-        "orthogonal cracks has its own damage acting across its plane (oriented)"}}};
+        "orthogonal cracks has its own damage acting across its plane (oriented)"},
+       {"friction", {"none", "closed_cracks", "hjc"}, "none",
+        "damage crack_band: shear across a crack's plane in proportion to 1 - d and none where the concrete has "
+        "failed (none); under compression, shear up to HJC's strength of fully damaged concrete, B P*^N, across "
+        "closed cracks (closed_cracks, with cracks oriented) and also where it has failed (hjc)"}}};
   return schema;
 }
 
@@ -106,6 +110,15 @@ ConcreteParameters concrete_parameters(const ParameterSet &s)
     throw InputError(where + std::to_string(s.option_line("cracks")) +
                      ": 'cracks oriented' needs 'tension_cutoff principal' (a crack has a normal; line " +
                      std::to_string(s.option_line("tension_cutoff")) + " asks for mean)");
+  const std::string friction = s.option("friction");
+  p.friction = friction == "hjc" ? Friction::hjc : (friction == "closed_cracks" ? Friction::closed_cracks : Friction::none);
+  if (p.damage_law == DamageLaw::paper && s.option_line("friction") > 0)
+    throw InputError(where + std::to_string(s.option_line("friction")) +
+                     ": friction belongs to 'damage crack_band'; the file uses 'damage paper' (failed points carry no "
+                     "deviatoric stress there)");
+  if (p.friction == Friction::closed_cracks && p.cracks != CrackDamage::oriented)
+    throw InputError(where + std::to_string(s.option_line("friction")) +
+                     ": 'friction closed_cracks' needs 'cracks oriented' (isotropic cracks have no plane to slide on)");
   if (p.damage_law == DamageLaw::paper) {
     p.kappa_hat = s.get("kappa_hat");
     p.pi_D = s.get("pi_D");

@@ -20,6 +20,13 @@ enum class TensionCutoff { principal, mean };
 // plane only, while D is the plastic part's (oriented; doc/damage_laws.md).
 enum class CrackDamage { isotropic, oriented };
 
+// Friction of broken concrete under damage crack_band, up to HJC's strength of fully damaged
+// concrete, B P*^N, under compression (doc/damage_laws.md): none (a crack's plane carries shear in
+// proportion to 1 - d, open or closed; a failed point carries no deviatoric stress, the paper's
+// failure rule), closed_cracks (cracks oriented: a closed crack pressed shut slides on friction;
+// failed points as none), or hjc (closed cracks, and failed points are rubble with that strength).
+enum class Friction { none, closed_cracks, hjc };
+
 struct ConcreteParameters {
   double rho_0;        // reference mass density
   double kappa;        // thermal conductivity (eq. 13, last term)
@@ -47,6 +54,7 @@ struct ConcreteParameters {
   DamageLaw damage_law;
   TensionCutoff tension_cutoff;    // damage crack_band's 'tension_cutoff' line
   CrackDamage cracks;              // damage crack_band's 'cracks' line
+  Friction friction;               // damage crack_band's 'friction' line
   // damage crack_band (doc/damage_laws.md)
   double D_1, D_2;       // HJC failure strain D_1 (P* + T*)^D_2 (Holmquist et al. 1993)
   double EFMIN;          // HJC minimum failure strain

@@ -136,6 +136,17 @@ class ConcreteMaterial : public ElementMaterial {
     o.crack_damage = std::max({v[kCrackDamage], v[kCrackDamage + 1], v[kCrackDamage + 2]});
     return o;
   }
+  ThroughCracks through_cracks(const double *v) const override
+  {
+    // the crack frame n_1, n_2, n_3 = n_1 x n_2 (crack i > 0 exists only once n_2 is set)
+    const Vec3 n1(v[kCrackNormal1], v[kCrackNormal1 + 1], v[kCrackNormal1 + 2]);
+    const Vec3 n2(v[kCrackNormal2], v[kCrackNormal2 + 1], v[kCrackNormal2 + 2]);
+    const std::array<Vec3, 3> frame{n1, n2, n1.cross(n2)};
+    ThroughCracks out;
+    for (int i = 0; i < 3; ++i)
+      if (v[kCrackDamage + i] > kFailureDamage && frame[i].squaredNorm() > 0.0) out.normal[out.count++] = frame[i];
+    return out;
+  }
   double sound_speed(const double *state) const override
   {
     const ConcreteState s = unpack_concrete(state);

@@ -3,6 +3,7 @@
 // and an update on that vector. One object per material file; the state lives elsewhere.
 #pragma once
 
+#include "crack_planes.h"
 #include "material_constants.h"
 #include "material_point.h"
 #include "point_extent.h"
@@ -46,6 +47,8 @@ class ElementMaterial {
   // Cauchy stress stored in the state (the result of the last update).
   virtual Mat3 stress(const double *state) const = 0;
   virtual PointScalars scalars(const double *state) const = 0;
+  // The cracks that run through the point (cracks oriented of concrete); none for other models.
+  virtual ThroughCracks through_cracks(const double *) const { return {}; }
   // Longitudinal wave speed of the stored state, for the time step before any update.
   virtual double sound_speed(const double *state) const = 0;
   // Heat conduction (last term of eq. 13): conductivity (W/(m K), 0 where the model has none),
