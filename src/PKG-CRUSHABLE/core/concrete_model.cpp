@@ -744,8 +744,9 @@ ConcreteUpdate concrete_update(const ConcreteParameters &m, const Mat3 &L, doubl
 
   out.sigma = s - st.p * Mat3::Identity();
   const double K_t = std::max(vol.K_t, m.K_E);
-  const double G_wave = rubble ? m.G : m.G * (1.0 - D_new);
-  out.sound_speed = std::sqrt((K_t + 4.0 / 3.0 * G_wave) / rho);
+  // rubble's waves see the intact shear modulus (the product kept in its order: the time step is
+  // bit for bit the same without friction)
+  out.sound_speed = std::sqrt((K_t + 4.0 / 3.0 * m.G * (rubble ? 1.0 : 1.0 - D_new)) / rho);
   out.reliable = JE > 0.0 && std::isfinite(st.p) && std::isfinite(st.theta) && out.sigma.allFinite();
   return out;
 }
