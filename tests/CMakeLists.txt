@@ -173,13 +173,23 @@ crushable_example(crushing_paper crushing/crushing.geo crushing/in.crushing crus
   "crushing ci at [0-9]+ us: .*sphere at [-0-9.]+ m/s.*Fig. 13 mass 2.0e-02 - 1.3e\\+00 kg: [0-9.]+"
   -var t_end 1000 -var tag ci -var concrete SAC7.crushable)
 # each damage law gives the small perforation's reference row to its printed digits (one rank,
-# 150 us; log.reference.perforation_small.np1 for crack_band with oriented cracks, the default),
+# 150 us; log.reference.perforation_small.np1 for crack_band with oriented cracks and friction on
+# closed cracks, the default),
 # and the verdict lines say so: a change that moves any law's numbers shows here
 add_test(NAME example_perforation_reference_row
          COMMAND ${CMAKE_BINARY_DIR}/bin/lmp -in ${EXAMPLES}/perforation/in.perforation -var mesh perforation_run.msh
                  -var tag reference -log none -echo none
          WORKING_DIRECTORY ${TEST_BINARY_DATA})
 set_tests_properties(example_perforation_reference_row PROPERTIES
+  FIXTURES_REQUIRED mesh_perforation
+  ENVIRONMENT "OMP_NUM_THREADS=1"
+  PASS_REGULAR_EXPRESSION "Table 3: V_R 633\\.0 m/s \\| hole 22\\.6 mm \\| crater 57\\.1 mm \\| M_L 0\\.1753 kg \\| M 0\\.0451 kg.*result V_R: 633 m/s \\| experiment 854 \\| -25\\.9% \\| as known for the small mesh with.*\\[damage crack_band, cracks oriented, friction closed_cracks \\(633\\)\\].*result M_L: 0\\.1753 kg .* as known for the small mesh with.*\\[damage crack_band, cracks oriented, friction closed_cracks \\(0\\.175\\)\\]"
+  FAIL_REGULAR_EXPRESSION "CHECK FAILED|ERROR")
+add_test(NAME example_perforation_oriented_reference_row
+         COMMAND ${CMAKE_BINARY_DIR}/bin/lmp -in ${EXAMPLES}/perforation/in.perforation -var mesh perforation_run.msh
+                 -var tag reference_oriented -var concrete SAC7_oriented_cracks.crushable -log none -echo none
+         WORKING_DIRECTORY ${TEST_BINARY_DATA})
+set_tests_properties(example_perforation_oriented_reference_row PROPERTIES
   FIXTURES_REQUIRED mesh_perforation
   ENVIRONMENT "OMP_NUM_THREADS=1"
   PASS_REGULAR_EXPRESSION "Table 3: V_R 631\\.4 m/s \\| hole 23\\.0 mm \\| crater 58\\.1 mm \\| M_L 0\\.1748 kg \\| M 0\\.0459 kg.*result V_R: 631\\.4 m/s \\| experiment 854 \\| -26\\.1% \\| as known for the small mesh with.*\\[damage crack_band, cracks oriented \\(631\\.4\\)\\].*result M_L: 0\\.1748 kg .* as known for the small mesh with \\[damage crack_band, cracks oriented \\(0\\.175\\)\\]"
