@@ -176,42 +176,31 @@ crushable_example(crushing_paper crushing/crushing.geo crushing/in.crushing crus
 # 150 us; log.reference.perforation_small.np1 for crack_band with oriented cracks and friction on
 # closed cracks, the default),
 # and the verdict lines say so: a change that moves any law's numbers shows here
-add_test(NAME example_perforation_reference_row
-         COMMAND ${CMAKE_BINARY_DIR}/bin/lmp -in ${EXAMPLES}/perforation/in.perforation -var mesh perforation_run.msh
-                 -var tag reference -log none -echo none
-         WORKING_DIRECTORY ${TEST_BINARY_DATA})
-set_tests_properties(example_perforation_reference_row PROPERTIES
-  FIXTURES_REQUIRED mesh_perforation
-  ENVIRONMENT "OMP_NUM_THREADS=1"
-  PASS_REGULAR_EXPRESSION "Table 3: V_R 633\\.0 m/s \\| hole 22\\.6 mm \\| crater 57\\.1 mm \\| M_L 0\\.1753 kg \\| M 0\\.0451 kg.*result V_R: 633 m/s \\| experiment 854 \\| -25\\.9% \\| as known for the small mesh with.*\\[damage crack_band, cracks oriented, friction closed_cracks \\(633\\)\\].*result M_L: 0\\.1753 kg .* as known for the small mesh with.*\\[damage crack_band, cracks oriented, friction closed_cracks \\(0\\.175\\)\\]"
-  FAIL_REGULAR_EXPRESSION "CHECK FAILED|ERROR")
-add_test(NAME example_perforation_oriented_reference_row
-         COMMAND ${CMAKE_BINARY_DIR}/bin/lmp -in ${EXAMPLES}/perforation/in.perforation -var mesh perforation_run.msh
-                 -var tag reference_oriented -var concrete SAC7_oriented_cracks.crushable -log none -echo none
-         WORKING_DIRECTORY ${TEST_BINARY_DATA})
-set_tests_properties(example_perforation_oriented_reference_row PROPERTIES
-  FIXTURES_REQUIRED mesh_perforation
-  ENVIRONMENT "OMP_NUM_THREADS=1"
-  PASS_REGULAR_EXPRESSION "Table 3: V_R 631\\.4 m/s \\| hole 23\\.0 mm \\| crater 58\\.1 mm \\| M_L 0\\.1748 kg \\| M 0\\.0459 kg.*result V_R: 631\\.4 m/s \\| experiment 854 \\| -26\\.1% \\| as known for the small mesh with.*\\[damage crack_band, cracks oriented \\(631\\.4\\)\\].*result M_L: 0\\.1748 kg .* as known for the small mesh with \\[damage crack_band, cracks oriented \\(0\\.175\\)\\]"
-  FAIL_REGULAR_EXPRESSION "CHECK FAILED|ERROR")
-add_test(NAME example_perforation_isotropic_reference_row
-         COMMAND ${CMAKE_BINARY_DIR}/bin/lmp -in ${EXAMPLES}/perforation/in.perforation -var mesh perforation_run.msh
-                 -var tag reference_isotropic -var concrete SAC7_crack_band.crushable -log none -echo none
-         WORKING_DIRECTORY ${TEST_BINARY_DATA})
-set_tests_properties(example_perforation_isotropic_reference_row PROPERTIES
-  FIXTURES_REQUIRED mesh_perforation
-  ENVIRONMENT "OMP_NUM_THREADS=1"
-  PASS_REGULAR_EXPRESSION "Table 3: V_R 637\\.3 m/s \\| hole 29\\.6 mm \\| crater 89\\.9 mm \\| M_L 0\\.4262 kg \\| M 0\\.0524 kg.*result V_R: 637\\.3 m/s \\| experiment 854 \\| -25\\.4% \\| as known for the small mesh with \\[damage crack_band \\(637\\.3\\)\\].*result M_L: 0\\.4262 kg .* as known for the small mesh with \\[damage crack_band \\(0\\.426\\)\\]"
-  FAIL_REGULAR_EXPRESSION "CHECK FAILED|ERROR")
-add_test(NAME example_perforation_paper_reference_row
-         COMMAND ${CMAKE_BINARY_DIR}/bin/lmp -in ${EXAMPLES}/perforation/in.perforation -var mesh perforation_run.msh
-                 -var tag reference_paper -var concrete SAC7.crushable -log none -echo none
-         WORKING_DIRECTORY ${TEST_BINARY_DATA})
-set_tests_properties(example_perforation_paper_reference_row PROPERTIES
-  FIXTURES_REQUIRED mesh_perforation
-  ENVIRONMENT "OMP_NUM_THREADS=1"
-  PASS_REGULAR_EXPRESSION "Table 3: V_R 625\\.8 m/s \\| hole 27\\.1 mm \\| crater 111\\.1 mm \\| M_L 0\\.6368 kg \\| M 0\\.0412 kg.*result V_R: 625\\.8 m/s \\| experiment 854 \\| -26\\.7% \\| as known for the small mesh with \\[damage paper \\(625\\.8\\)\\].*result M_L: 0\\.6368 kg .* as known for the small mesh with \\[damage paper \\(0\\.637\\)\\]"
-  FAIL_REGULAR_EXPRESSION "CHECK FAILED|ERROR")
+# NAME TAG CONCRETE REGEX: the small perforation on one rank with the material file CONCRETE ("" for
+# the input's default), its output matching REGEX
+function(perforation_reference_row name tag concrete regex)
+  set(material)
+  if(concrete)
+    set(material -var concrete ${concrete})
+  endif()
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_BINARY_DIR}/bin/lmp -in ${EXAMPLES}/perforation/in.perforation -var mesh perforation_run.msh
+                   -var tag ${tag} ${material} -log none -echo none
+           WORKING_DIRECTORY ${TEST_BINARY_DATA})
+  set_tests_properties(${name} PROPERTIES
+    FIXTURES_REQUIRED mesh_perforation
+    ENVIRONMENT "OMP_NUM_THREADS=1"
+    PASS_REGULAR_EXPRESSION "${regex}"
+    FAIL_REGULAR_EXPRESSION "CHECK FAILED|ERROR")
+endfunction()
+perforation_reference_row(example_perforation_reference_row reference ""
+  "Table 3: V_R 633\\.0 m/s \\| hole 22\\.6 mm \\| crater 57\\.1 mm \\| M_L 0\\.1753 kg \\| M 0\\.0451 kg.*result V_R: 633 m/s \\| experiment 854 \\| -25\\.9% \\| as known for the small mesh with.*\\[damage crack_band, cracks oriented, friction closed_cracks \\(633\\)\\].*result M_L: 0\\.1753 kg .* as known for the small mesh with.*\\[damage crack_band, cracks oriented, friction closed_cracks \\(0\\.175\\)\\]")
+perforation_reference_row(example_perforation_oriented_reference_row reference_oriented "SAC7_oriented_cracks.crushable"
+  "Table 3: V_R 631\\.4 m/s \\| hole 23\\.0 mm \\| crater 58\\.1 mm \\| M_L 0\\.1748 kg \\| M 0\\.0459 kg.*result V_R: 631\\.4 m/s \\| experiment 854 \\| -26\\.1% \\| as known for the small mesh with.*\\[damage crack_band, cracks oriented \\(631\\.4\\)\\].*result M_L: 0\\.1748 kg .* as known for the small mesh with \\[damage crack_band, cracks oriented \\(0\\.175\\)\\]")
+perforation_reference_row(example_perforation_isotropic_reference_row reference_isotropic "SAC7_crack_band.crushable"
+  "Table 3: V_R 637\\.3 m/s \\| hole 29\\.6 mm \\| crater 89\\.9 mm \\| M_L 0\\.4262 kg \\| M 0\\.0524 kg.*result V_R: 637\\.3 m/s \\| experiment 854 \\| -25\\.4% \\| as known for the small mesh with \\[damage crack_band \\(637\\.3\\)\\].*result M_L: 0\\.4262 kg .* as known for the small mesh with \\[damage crack_band \\(0\\.426\\)\\]")
+perforation_reference_row(example_perforation_paper_reference_row reference_paper "SAC7.crushable"
+  "Table 3: V_R 625\\.8 m/s \\| hole 27\\.1 mm \\| crater 111\\.1 mm \\| M_L 0\\.6368 kg \\| M 0\\.0412 kg.*result V_R: 625\\.8 m/s \\| experiment 854 \\| -26\\.7% \\| as known for the small mesh with \\[damage paper \\(625\\.8\\)\\].*result M_L: 0\\.6368 kg .* as known for the small mesh with \\[damage paper \\(0\\.637\\)\\]")
 
 # Taylor test of 4340 steel at 208 m/s (Johnson and Cook 1983) on the 0.5 mm mesh: final length within
 # 2% and impact-face diameter within 5% of the experiment, the cylinder off the wall, the energy
