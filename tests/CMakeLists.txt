@@ -31,7 +31,7 @@ set_tests_properties(gmsh_meshes gmsh_bar gmsh_sphere_on_plate gmsh_projectile_p
 function(crushable_test_defs target)
   target_compile_definitions(${target} PRIVATE
     CRUSHABLE_TEST_DATA="${TEST_DATA}" CRUSHABLE_TEST_BINARY_DATA="${TEST_BINARY_DATA}"
-    CRUSHABLE_POTENTIALS="${PROJECT_SOURCE_DIR}/potentials")
+    CRUSHABLE_POTENTIALS="${PROJECT_SOURCE_DIR}/potentials" CRUSHABLE_DOC="${PROJECT_SOURCE_DIR}/doc")
 endfunction()
 
 # ---- core ----

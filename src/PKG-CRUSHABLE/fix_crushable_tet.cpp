@@ -42,7 +42,11 @@ using crushable::Mat3;
 using crushable::Vec3d;
 
 namespace {
+// the per-atom array's columns before those of output/state (doc/fix_crushable_tet.rst)
 constexpr int kOutputColumns = 16;
+const char *const kKeywords[] = {"material", "temperature", "dt/safety", "viscosity", "volumetric", "conduction",
+                                 "erosion", "erosion/altitude", "erosion/failed", "energy/guard", "new_constants",
+                                 "output/state"};
 // global vector: the energies 1-6, the stable step 7, then 8 EROSION, 9 the pair styles' stable
 // step, 10 the number of particles, 11 the contact's largest overlap, 12 the work of the later
 // fixes (EXTERNAL), 13 what sets the step, 14 the element with the smallest stable step
@@ -195,13 +199,19 @@ FixCrushableTet::FixCrushableTet(LAMMPS *lmp, int narg, char **arg) :
       if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix crushable/tet new_constants", error);
       new_constants = utils::logical(FLERR, arg[iarg + 1], false, lmp) != 0;
       iarg += 2;
+    } else if (key == "output/state") {
+      // one internal state variable by name (the keyword repeats): per-atom columns 17, 18, ...
+      // (its names may be keywords too: temperature)
+      if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix crushable/tet output/state", error);
+      output_names.emplace_back(arg[iarg + 1]);
+      iarg += 2;
     } else {
-      error->all(FLERR, iarg, "Unknown fix crushable/tet keyword '{}'; expected material, "
-                              "temperature, dt/safety, viscosity, volumetric, conduction, erosion, "
-                              "erosion/altitude, erosion/failed, energy/guard or new_constants", key);
+      error->all(FLERR, iarg, "Unknown fix crushable/tet keyword '{}'; expected {}", key,
+                 utils::join_words({std::begin(kKeywords), std::end(kKeywords)}, ", "));
     }
   }
   if (bodies.empty()) error->all(FLERR, "fix crushable/tet needs at least one 'material <body> <file>'");
+  resolve_state_outputs();
   if (!atom->rmass_flag)
     error->all(FLERR, "fix crushable/tet needs per-atom masses (lumped nodal masses): use "
                       "'atom_style sphere' before crushable/read_mesh");
@@ -211,7 +221,7 @@ FixCrushableTet::FixCrushableTet(LAMMPS *lmp, int narg, char **arg) :
   std::fill(energy, energy + NENERGY, 0.0);
 
   peratom_flag = 1;
-  size_peratom_cols = kOutputColumns;
+  size_peratom_cols = kOutputColumns + static_cast<int>(output_names.size());
   peratom_freq = 1;
   vector_flag = 1;
   size_vector = kVectorSize;
@@ -612,6 +622,7 @@ void FixCrushableTet::lumped_masses(bool during_run)
 
 void FixCrushableTet::setup_pre_reverse(int, int)
 {
+  if (!step_limit_reported) report_state_outputs();
   initialise_states();
   stop_if_failed();
   lumped_masses(false);
@@ -981,6 +992,56 @@ void FixCrushableTet::write_output(int i, const crushable::PointScalars &s, cons
   crushable::to_voigt(sigma, &o[8]);
   o[14] = volume;
   o[15] = s.crack_damage;
+  if (output_names.empty()) return;
+  const BodyMaterial &b = body_of(i);
+  const double *st = &state[i][kHeader];
+  for (std::size_t k = 0; k < output_names.size(); ++k) {
+    const int at = b.output_offsets[k];
+    o[kOutputColumns + k] = at >= 0 ? st[at] : 0.0;
+  }
+}
+
+// output/state: where each named variable lies in each body's state (-1: its model has none). A
+// name that no body's model knows is an error that lists the names they do know.
+void FixCrushableTet::resolve_state_outputs()
+{
+  for (BodyMaterial &b : bodies) {
+    const crushable::StateLayout layout = b.material->state_layout();
+    b.output_offsets.clear();
+    for (const std::string &name : output_names) b.output_offsets.push_back(crushable::state_offset(layout, name));
+  }
+  for (std::size_t k = 0; k < output_names.size(); ++k) {
+    if (std::any_of(bodies.begin(), bodies.end(), [&](const BodyMaterial &b) { return b.output_offsets[k] >= 0; }))
+      continue;
+    std::string known;
+    for (const BodyMaterial &b : bodies) {
+      known += fmt::format("\n  {} ({}):", b.material->model(), b.group);
+      for (const auto &v : b.material->state_layout())
+        known += v.size == 1 ? fmt::format(" {}", v.name) : fmt::format(" {}[1..{}]", v.name, v.size);
+    }
+    error->all(FLERR, "fix crushable/tet output/state: no material of this fix has a state variable '{}' (a "
+                      "variable of several values takes its component, e.g. crack_damage[2]); they have:{}",
+               output_names[k], known);
+  }
+}
+
+// At set-up, once: which state variable each output/state column holds, and on which bodies.
+void FixCrushableTet::report_state_outputs() const
+{
+  if (output_names.empty() || comm->me != 0) return;
+  std::string text = "fix crushable/tet: per-atom columns of output/state:";
+  for (std::size_t k = 0; k < output_names.size(); ++k) {
+    text += fmt::format("\n  f_{}[{}] = {}:", id, kOutputColumns + k + 1, output_names[k]);
+    for (const BodyMaterial &b : bodies) {
+      const int at = b.output_offsets[k];
+      std::string meaning = "0 (no such variable)";
+      if (at >= 0)
+        for (const auto &v : b.material->state_layout())
+          if (at >= v.offset && at < v.offset + v.size) meaning = v.meaning;
+      text += fmt::format(" {} {};", b.group, meaning);
+    }
+  }
+  utils::logmesg(lmp, text + "\n");
 }
 
 // The step's work of the later fixes, then finish_step.
@@ -1257,20 +1318,20 @@ void FixCrushableTet::check_restart_materials(const std::vector<RestartMaterial>
 void FixCrushableTet::grow_arrays(int nmax)
 {
   memory->grow(state, nmax, nstate, "crushable/tet:state");
-  memory->grow(peratom, nmax, kOutputColumns, "crushable/tet:output");
+  memory->grow(peratom, nmax, size_peratom_cols, "crushable/tet:output");
   array_atom = peratom;
 }
 
 void FixCrushableTet::copy_arrays(int i, int j, int)
 {
   std::copy(state[i], state[i] + nstate, state[j]);
-  std::copy(peratom[i], peratom[i] + kOutputColumns, peratom[j]);
+  std::copy(peratom[i], peratom[i] + size_peratom_cols, peratom[j]);
 }
 
 void FixCrushableTet::set_arrays(int i)
 {
   std::fill(state[i], state[i] + nstate, 0.0);
-  std::fill(peratom[i], peratom[i] + kOutputColumns, 0.0);
+  std::fill(peratom[i], peratom[i] + size_peratom_cols, 0.0);
 }
 
 int FixCrushableTet::pack_exchange(int i, double *buf)
@@ -1282,7 +1343,7 @@ int FixCrushableTet::pack_exchange(int i, double *buf)
 int FixCrushableTet::unpack_exchange(int nlocal, double *buf)
 {
   std::copy(buf, buf + nstate, state[nlocal]);
-  std::fill(peratom[nlocal], peratom[nlocal] + kOutputColumns, 0.0);
+  std::fill(peratom[nlocal], peratom[nlocal] + size_peratom_cols, 0.0);
   return nstate;
 }
 
@@ -1399,5 +1460,5 @@ void FixCrushableTet::unpack_forward_comm(int n, int first, double *buf)
 
 double FixCrushableTet::memory_usage()
 {
-  return static_cast<double>(atom->nmax) * (nstate + kOutputColumns) * sizeof(double);
+  return static_cast<double>(atom->nmax) * (nstate + size_peratom_cols) * sizeof(double);
 }

@@ -141,6 +141,8 @@ class FixCrushableTet : public Fix {
   crushable::PointScalars carrier_scalars(int i) const;
   crushable::ThroughCracks carrier_through_cracks(int i) const;    // the cracks through element i
   double reference_density(int i) const;
+  // output/state: the state variables of per-atom columns 17, 18, ... (fix crushable/vtk names them)
+  const std::vector<std::string> &state_output_names() const { return output_names; }
   // Step at which particle i was made (-1: an element).
   bigint conversion_step(int i) const { return static_cast<bigint>(state[i][kConversionStep]); }
 
@@ -179,6 +181,7 @@ class FixCrushableTet : public Fix {
     std::string file;
     int body = -1;        // body index of crushable/read_mesh
     std::shared_ptr<crushable::ElementMaterial> material;
+    std::vector<int> output_offsets;    // output/state: each name's slot in this model's state, or -1
   };
   std::vector<BodyMaterial> bodies;
   // the body of carrier i (its material number, 1-based, is the state's first value)
@@ -210,6 +213,7 @@ class FixCrushableTet : public Fix {
   int nstate;           // doubles per carrier: [0] material + 1 (0: not initialised), then state
   double **state;       // per-atom element state
   double **peratom;     // per-atom output (array_atom)
+  std::vector<std::string> output_names;    // output/state, in column order
   double theta0;        // initial temperature (K)
   double safety;        // time-step safety factor; 0: the fix does not set the time step
   double visc_quadratic, visc_linear;
@@ -286,6 +290,8 @@ class FixCrushableTet : public Fix {
   double contact_overlap;         // largest overlap of the contact on this rank, last step
   double contact_energy;          // the contact's potential energy on this rank, last step
   void write_output(int i, const crushable::PointScalars &s, const Eigen::Matrix3d &sigma, double volume);
+  void resolve_state_outputs();
+  void report_state_outputs() const;
   int nodes_bit, elements_bit, particles_bit, surface_bit;
   bool erodes(int i, const crushable::TetGeometry &g, double vol0) const;
   void accumulate_erosion_strain(int i, double increment);

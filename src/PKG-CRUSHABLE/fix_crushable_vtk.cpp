@@ -11,6 +11,7 @@
 #include "fix_crushable_vtk.h"
 
 #include "crushable_mesh_arrays.h"
+#include "fix_crushable_tet.h"
 
 #include "core/input_error.h"
 #include "core/vtu_writer.h"
@@ -31,8 +32,7 @@ using namespace FixConst;
 
 namespace {
 constexpr int kNodeValues = 7;                 // tag, x, y, z, vx, vy, vz
-constexpr int kElementFields = 16;             // the per-atom array of fix crushable/tet
-constexpr int kElementValues = 4 + kElementFields;
+constexpr int kTetColumns = 16;                // fix crushable/tet's columns before its output/state ones
 const char *kScalarNames[] = {"pressure", "damage", "porosity", "temperature", "plastic_strain",
                               "fragment_size", "density", "failed"};
 
@@ -104,9 +104,10 @@ int FixCrushableVtk::setmask()
 
 void FixCrushableVtk::init()
 {
-  tet = modify->get_fix_by_id(tet_id);
-  if (!tet || strcmp(tet->style, "crushable/tet") != 0)
+  Fix *fix = modify->get_fix_by_id(tet_id);
+  if (!fix || strcmp(fix->style, "crushable/tet") != 0)
     error->all(FLERR, "fix crushable/vtk: {} is not the ID of a fix crushable/tet", tet_id);
+  tet = static_cast<FixCrushableTet *>(fix);
   const auto conn = CrushableMesh::find_connectivity(lmp, false);
   if (!conn.found()) error->all(FLERR, "fix crushable/vtk: no mesh; use crushable/read_mesh first");
   nodes_index = conn.nodes;
@@ -150,6 +151,7 @@ void FixCrushableVtk::write_frame()
   std::vector<double> nodes, elements;
   double **x = atom->x, **v = atom->v;
   double **fields = tet->array_atom;
+  const int nfields = tet->size_peratom_cols, nvalues = 4 + nfields;
   for (int i = 0; i < atom->nlocal; ++i) {
     if ((atom->mask[i] & nodes_bit) && (atom->mask[i] & groupbit)) {
       nodes.insert(nodes.end(), {static_cast<double>(atom->tag[i]), x[i][0], x[i][1], x[i][2], v[i][0],
@@ -159,7 +161,7 @@ void FixCrushableVtk::write_frame()
       if (!(node_in_group(tags[0]) && node_in_group(tags[1]) && node_in_group(tags[2]) && node_in_group(tags[3])))
         continue;
       for (int k = 0; k < 4; ++k) elements.push_back(tags[k]);
-      elements.insert(elements.end(), fields[i], fields[i] + kElementFields);
+      elements.insert(elements.end(), fields[i], fields[i] + nfields);
     }
   }
   const auto all_nodes = gather(nodes, world, comm->me, comm->nprocs);
@@ -168,7 +170,7 @@ void FixCrushableVtk::write_frame()
   if (comm->me == 0) {
     try {
       crushable::VtuMesh mesh;
-      const std::size_t nn = all_nodes.size() / kNodeValues, ne = all_elements.size() / kElementValues;
+      const std::size_t nn = all_nodes.size() / kNodeValues, ne = all_elements.size() / nvalues;
       // points ordered by tag, so that element node tags find their point index by bisection
       std::vector<std::pair<double, std::size_t>> order(nn);
       for (std::size_t k = 0; k < nn; ++k) order[k] = {all_nodes[kNodeValues * k], k};
@@ -183,8 +185,15 @@ void FixCrushableVtk::write_frame()
       for (const char *name : kScalarNames) scalars.push_back({name, 1, {}});
       crushable::VtuField stress{"stress", 9, {}};
       crushable::VtuField crack_damage{"crack_damage", 1, {}};    // column 16
+      // output/state columns, named after their variable (crack_normal_1[2] -> crack_normal_1_2)
+      std::vector<crushable::VtuField> state_fields;
+      for (std::string name : tet->state_output_names()) {
+        std::replace(name.begin(), name.end(), '[', '_');
+        name.erase(std::remove(name.begin(), name.end(), ']'), name.end());
+        state_fields.push_back({name, 1, {}});
+      }
       for (std::size_t e = 0; e < ne; ++e) {
-        const double *r = &all_elements[kElementValues * e];
+        const double *r = &all_elements[nvalues * e];
         std::array<long, 4> tet_points;
         for (int k = 0; k < 4; ++k) {
           const auto it = std::lower_bound(order.begin(), order.end(), std::make_pair(r[k], std::size_t(0)));
@@ -198,10 +207,12 @@ void FixCrushableVtk::write_frame()
         // columns 9-14: xx yy zz xy xz yz
         stress.values.insert(stress.values.end(), {f[8], f[11], f[12], f[11], f[9], f[13], f[12], f[13], f[10]});
         crack_damage.values.push_back(f[15]);
+        for (std::size_t k = 0; k < state_fields.size(); ++k) state_fields[k].values.push_back(f[kTetColumns + k]);
       }
       for (auto &s : scalars) mesh.cell_fields.push_back(std::move(s));
       mesh.cell_fields.push_back(std::move(stress));
       mesh.cell_fields.push_back(std::move(crack_damage));
+      for (auto &f : state_fields) mesh.cell_fields.push_back(std::move(f));
       const std::string file = fmt::format("{}_{}.vtu", prefix, update->ntimestep);
       crushable::write_vtu(file, mesh, encoding);
       const auto slash = file.find_last_of('/');

@@ -32,7 +32,7 @@ class FixCrushableVtk : public Fix {
 
  private:
   std::string prefix, tet_id;
-  class Fix *tet;
+  class FixCrushableTet *tet;
   int nodes_index;
   bigint last_written;
   crushable::OutputSchedule schedule;    // frames every N steps or every T of simulated time

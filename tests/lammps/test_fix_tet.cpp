@@ -517,6 +517,47 @@ TEST_F(FixTet, WrongSetUpsAreNamed)
   expect_error("run 0 post no", "nve is not the ID of a fix crushable/tet");
 }
 
+// output/state: internal state variables by name as per-atom columns 17, 18, ... of each body's
+// model (0 on a body whose model has no such variable), and a name no model has is refused with
+// the names the models do have
+TEST_F(FixTet, StateVariablesAreOutputByName)
+{
+  const std::string two = CRUSHABLE_TEST_DATA "/two_bodies.msh";
+  mesh(two, "3.0");
+  command("fix tet crushable_elements crushable/tet material plate " + kSAC7 + " material ball " + kSteel +
+          " output/state temperature output/state internal_energy output/state deviatoric_stress[1] dt/safety 0.5");
+  command("fix nve crushable_nodes nve");
+  command("variable vx atom 20.0*x+5.0*y");    // expansion and shear in both bodies
+  command("velocity crushable_nodes set v_vx 0 0");
+  command("run 20 post no");
+  command("variable metal atom f_tet[7]>5000");    // steel, not concrete, by its density
+  command("variable dT atom abs(f_tet[17]-f_tet[4])");
+  command("variable e_concrete atom (1-v_metal)*abs(f_tet[18])");
+  command("variable e_metal atom v_metal*(f_tet[18]!=0)");
+  command("variable ds atom abs(f_tet[19]-(f_tet[9]+f_tet[1]))/(abs(f_tet[1])+abs(f_tet[9])+1)");
+  command("compute dT crushable_elements reduce max v_dT");
+  command("compute ec crushable_elements reduce max v_e_concrete");
+  command("compute em crushable_elements reduce sum v_e_metal");
+  command("compute nm crushable_elements reduce sum v_metal");
+  command("compute ds crushable_elements reduce max v_ds");
+  command("compute sxx crushable_elements reduce max f_tet[19]");
+  command("run 0 post no");
+  EXPECT_EQ(equal_variable("c_dT"), 0.0);
+  EXPECT_EQ(equal_variable("c_ec"), 0.0) << "concrete has no internal_energy: its column is 0";
+  EXPECT_GT(equal_variable("c_nm"), 0.0);
+  EXPECT_EQ(equal_variable("c_em"), equal_variable("c_nm")) << "every steel element has a specific internal energy";
+  EXPECT_LT(equal_variable("c_ds"), 1e-12) << "s_xx = sigma_xx + p";
+  EXPECT_GT(equal_variable("c_sxx"), 1e5) << "the shear should stress the bodies";
+  command("unfix tet");
+  expect_error("fix tet crushable_elements crushable/tet material plate " + kSAC7 + " material ball " + kSteel +
+                   " output/state no_such",
+               "no material of this fix has a state variable 'no_such'.*clayton_concrete \\(plate\\):.* porosity .*"
+               "johnson_cook_metal \\(ball\\):.* internal_energy");
+  expect_error("fix tet crushable_elements crushable/tet material plate " + kSAC7 + " output/state crack_damage",
+               "state variable 'crack_damage'.*crack_damage\\[1..3\\]");
+  expect_error("fix tet crushable_elements crushable/tet material plate " + kSAC7 + " output/state", "missing argument");
+}
+
 TEST_F(FixTet, UnmappedAtomIdsAreNamed)
 {
   command("units si");
@@ -551,7 +592,7 @@ TEST_F(FixTet, TooSmallGhostCutoffIsNamed)
 TEST_F(FixTet, WritesParaViewFiles)
 {
   mesh(kBox);
-  command("fix tet crushable_elements crushable/tet material block " + kSteel);
+  command("fix tet crushable_elements crushable/tet material block " + kSteel + " output/state internal_energy");
   command("fix nve crushable_nodes nve");
   command("velocity crushable_nodes set 0 0 1.0");
   const std::string prefix = "vtk_np" + std::to_string(nprocs());
@@ -571,7 +612,7 @@ TEST_F(FixTet, WritesParaViewFiles)
       const std::string text = ss.str();
       EXPECT_NE(text.find("NumberOfPoints=\"" + std::to_string(static_cast<long>(nodes)) + "\""), std::string::npos);
       EXPECT_NE(text.find("NumberOfCells=\"" + std::to_string(static_cast<long>(cells)) + "\""), std::string::npos);
-      for (const char *name : {"velocity", "pressure", "damage", "temperature", "stress"})
+      for (const char *name : {"velocity", "pressure", "damage", "temperature", "stress", "internal_energy"})
         EXPECT_NE(text.find(std::string("Name=\"") + name + "\""), std::string::npos) << name;
       EXPECT_NE(text.find("</VTKFile>"), std::string::npos) << "truncated file";
     }

@@ -1,8 +1,10 @@
-// The concrete model (concrete_model.h) as an ElementMaterial: its state packed into 49 doubles.
+// The concrete model (concrete_model.h) as an ElementMaterial: its state packed into 49 doubles by
+// name (state_layout.h).
 #include "element_material.h"
 #include "parameter_file.h"
 
 #include "concrete_model.h"
+#include "state_layout.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,90 +12,60 @@
 namespace crushable {
 namespace {
 
-// ---- clayton_concrete: ConcreteState <-> 49 doubles ----
-constexpr int kConcreteStateSize = 49;
-// where each part of ConcreteState lies in the packed doubles (FE and s column-major)
-enum ConcreteSlot {
-  kFE = 0, kDeviator = 9, kPressure = 18, kPorosity, kDamage, kPlasticStrain, kTemperature, kFailed,
-  kFragmentStart, kFragmentStrain, kFragmentRate, kFragmentSize, kPeakTension, kCrackStrain, kCrackWidth,
-  kCrackStrength, kTensionStrain, kTensionTime, kCrackNormal1, kCrackNormal2 = kCrackNormal1 + 3,
-  kCrackOpening = kCrackNormal2 + 3, kCrackDamage = kCrackOpening + 3, kCrackWidths = kCrackDamage + 3
-};
-static_assert(kCrackWidths + 3 == kConcreteStateSize, "the slots fill the packed state");
-
-void pack(const ConcreteState &s, double *v)
-{
-  std::copy(s.FE.data(), s.FE.data() + 9, v + kFE);
-  std::copy(s.s.data(), s.s.data() + 9, v + kDeviator);
-  v[kPressure] = s.p;
-  v[kPorosity] = s.phi;
-  v[kDamage] = s.D;
-  v[kPlasticStrain] = s.lambda;
-  v[kTemperature] = s.theta;
-  v[kFailed] = s.failed ? 1.0 : 0.0;
-  v[kFragmentStart] = s.t_F;
-  v[kFragmentStrain] = s.eps_frag;
-  v[kFragmentRate] = s.eps_dot_frag;
-  v[kFragmentSize] = s.b;
-  v[kPeakTension] = s.p_peak_tension;
-  v[kCrackStrain] = s.crack_strain;
-  v[kCrackWidth] = s.crack_width;
-  v[kCrackStrength] = s.crack_strength;
-  v[kTensionStrain] = s.tension_strain;
-  v[kTensionTime] = s.tension_time;
-  std::copy(s.crack_normal1.data(), s.crack_normal1.data() + 3, v + kCrackNormal1);
-  std::copy(s.crack_normal2.data(), s.crack_normal2.data() + 3, v + kCrackNormal2);
-  std::copy(s.crack_opening.begin(), s.crack_opening.end(), v + kCrackOpening);
-  std::copy(s.crack_damage.begin(), s.crack_damage.end(), v + kCrackDamage);
-  std::copy(s.crack_widths.begin(), s.crack_widths.end(), v + kCrackWidths);
-}
-
-ConcreteState unpack_concrete(const double *v)
-{
-  ConcreteState s;
-  std::copy(v + kFE, v + kFE + 9, s.FE.data());
-  std::copy(v + kDeviator, v + kDeviator + 9, s.s.data());
-  s.p = v[kPressure];
-  s.phi = v[kPorosity];
-  s.D = v[kDamage];
-  s.lambda = v[kPlasticStrain];
-  s.theta = v[kTemperature];
-  s.failed = v[kFailed] != 0.0;
-  s.t_F = v[kFragmentStart];
-  s.eps_frag = v[kFragmentStrain];
-  s.eps_dot_frag = v[kFragmentRate];
-  s.b = v[kFragmentSize];
-  s.p_peak_tension = v[kPeakTension];
-  s.crack_strain = v[kCrackStrain];
-  s.crack_width = v[kCrackWidth];
-  s.crack_strength = v[kCrackStrength];
-  s.tension_strain = v[kTensionStrain];
-  s.tension_time = v[kTensionTime];
-  std::copy(v + kCrackNormal1, v + kCrackNormal1 + 3, s.crack_normal1.data());
-  std::copy(v + kCrackNormal2, v + kCrackNormal2 + 3, s.crack_normal2.data());
-  std::copy(v + kCrackOpening, v + kCrackOpening + 3, s.crack_opening.begin());
-  std::copy(v + kCrackDamage, v + kCrackDamage + 3, s.crack_damage.begin());
-  std::copy(v + kCrackWidths, v + kCrackWidths + 3, s.crack_widths.begin());
-  return s;
-}
+// ConcreteState in packing order (the order of restart files)
+constexpr auto kState = state_codec<ConcreteState>(
+    state_field("elastic_deformation", "F^E of F = F^E F^D (1)", [](auto &s) -> auto & { return s.FE; }),
+    state_field("deviatoric_stress", "deviatoric Cauchy stress, rate form (58) (Pa)", [](auto &s) -> auto & { return s.s; }),
+    state_field("pressure", "Cauchy pressure, positive in compression (Pa)", [](auto &s) -> auto & { return s.p; }),
+    state_field("porosity", "porosity reduction phi (3)", [](auto &s) -> auto & { return s.phi; }),
+    state_field("damage", "damage D (21), or the plastic part's with crack_band", [](auto &s) -> auto & { return s.D; }),
+    state_field("plastic_strain", "cumulative effective plastic strain", [](auto &s) -> auto & { return s.lambda; }),
+    state_field("temperature", "temperature (K)", [](auto &s) -> auto & { return s.theta; }),
+    state_field("failed", "1 once D reached 1", [](auto &s) -> auto & { return s.failed; }),
+    state_field("fragmentation_start", "t_F, when D first exceeded D_T (s); < 0 before", [](auto &s) -> auto & { return s.t_F; }),
+    state_field("fragmentation_strain", "integral of sqrt(D:D) dt since t_F", [](auto &s) -> auto & { return s.eps_frag; }),
+    state_field("fragmentation_rate", "eps_dot of (32) (1/s)", [](auto &s) -> auto & { return s.eps_dot_frag; }),
+    state_field("fragment_size", "mean fragment size b of (32) (m)", [](auto &s) -> auto & { return s.b; }),
+    state_field("peak_tension", "most tensile pressure reached (Pa, <= 0)", [](auto &s) -> auto & { return s.p_peak_tension; }),
+    state_field("crack_strain", "inelastic dilatation of open cracks", [](auto &s) -> auto & { return s.crack_strain; }),
+    state_field("crack_band_width", "crack-band width h, fixed at the first crack (m)", [](auto &s) -> auto & { return s.crack_width; }),
+    state_field("crack_strength", "T_dyn when the point first cracked (Pa)", [](auto &s) -> auto & { return s.crack_strength; }),
+    state_field("tension_strain", "largest principal stretch over the current tension", [](auto &s) -> auto & { return s.tension_strain; }),
+    state_field("tension_time", "duration of the current tension (s)", [](auto &s) -> auto & { return s.tension_time; }),
+    state_field("crack_normal_1", "normal n_1 of the first oriented crack", [](auto &s) -> auto & { return s.crack_normal1; }),
+    state_field("crack_normal_2", "normal n_2 of the second oriented crack", [](auto &s) -> auto & { return s.crack_normal2; }),
+    state_field("crack_opening", "opening strain of each oriented crack", [](auto &s) -> auto & { return s.crack_opening; }),
+    state_field("crack_damage", "damage d_i of each oriented crack", [](auto &s) -> auto & { return s.crack_damage; }),
+    state_field("crack_widths", "crack-band width of each oriented crack (m)", [](auto &s) -> auto & { return s.crack_widths; }));
+static_assert(kState.size() == 49, "restart files of clayton_concrete hold 49 doubles a point");
+// the slots read without unpacking (every element, every step)
+constexpr int kFE = kState.offset("elastic_deformation"), kDeviator = kState.offset("deviatoric_stress"),
+              kPressure = kState.offset("pressure"), kPorosity = kState.offset("porosity"),
+              kDamage = kState.offset("damage"), kPlasticStrain = kState.offset("plastic_strain"),
+              kTemperature = kState.offset("temperature"), kFailed = kState.offset("failed"),
+              kFragmentStart = kState.offset("fragmentation_start"), kFragmentRate = kState.offset("fragmentation_rate"),
+              kFragmentSize = kState.offset("fragment_size"), kCrackStrain = kState.offset("crack_strain"),
+              kCrackNormal1 = kState.offset("crack_normal_1"), kCrackNormal2 = kState.offset("crack_normal_2"),
+              kCrackDamage = kState.offset("crack_damage");
 
 class ConcreteMaterial : public ElementMaterial {
  public:
   explicit ConcreteMaterial(const ConcreteParameters &p) : m_(p) {}
   std::string model() const override { return concrete_schema().model; }
   double reference_density() const override { return m_.rho_0; }
-  int state_size() const override { return kConcreteStateSize; }
+  int state_size() const override { return kState.size(); }
+  StateLayout state_layout() const override { return kState.layout(); }
   void init_state(double *state, double theta0) const override
   {
     ConcreteState s;
     s.theta = theta0;
-    pack(s, state);
+    kState.pack(s, state);
   }
   PointResult update(double *state, const Mat3 &L, double dt, double t, const PointExtent &extent) const override
   {
-    ConcreteState s = unpack_concrete(state);
+    ConcreteState s = kState.unpack(state);
     const ConcreteUpdate u = concrete_update(m_, L, dt, t, s, extent);
-    pack(s, state);
+    kState.pack(s, state);
     PointResult r;
     r.sigma = u.sigma;
     r.sound_speed = u.sound_speed;
@@ -148,7 +120,7 @@ class ConcreteMaterial : public ElementMaterial {
   }
   double sound_speed(const double *state) const override
   {
-    const ConcreteState s = unpack_concrete(state);
+    const ConcreteState s = kState.unpack(state);
     const double JE = s.FE.determinant();
     // Beyond 1% of elastic dilatation the concrete has failed in tension (D = 1 at p = -T_bar
     // sigma_0 comes at a dilatation near 1e-4) and carries no pressure; the cubic of (59) then says

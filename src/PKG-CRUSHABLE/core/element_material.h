@@ -7,6 +7,7 @@
 #include "material_constants.h"
 #include "material_point.h"
 #include "point_extent.h"
+#include "state_layout.h"
 #include "tensor.h"
 
 #include <memory>
@@ -42,6 +43,8 @@ class ElementMaterial {
   virtual std::string model() const = 0;
   virtual double reference_density() const = 0;
   virtual int state_size() const = 0;
+  // The named internal state variables in the packed state, in order (state_layout.h).
+  virtual StateLayout state_layout() const = 0;
   // The undeformed, unstressed state at temperature theta0 (K).
   virtual void init_state(double *state, double theta0) const = 0;
   // One explicit step under L over [t, t + dt], state in place; `extent` is the size of the body the

@@ -1,9 +1,10 @@
 // The Holmquist-Johnson-Cook concrete (hjc_model.h) as an ElementMaterial: its state packed into 17
-// doubles.
+// doubles by name (state_layout.h).
 #include "element_material.h"
 #include "parameter_file.h"
 
 #include "hjc_model.h"
+#include "state_layout.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,49 +12,38 @@
 namespace crushable {
 namespace {
 
-// where each part of HjcState lies in the packed doubles (s column-major)
-enum HjcSlot { kDeviator = 0, kDensity = 9, kMuMax, kMuPlastic, kPressure, kDamage, kPlasticStrain, kTemperature, kFailed, kSize };
-
-void pack(const HjcState &s, double *v)
-{
-  std::copy(s.s.data(), s.s.data() + 9, v + kDeviator);
-  v[kDensity] = s.rho;
-  v[kMuMax] = s.mu_max;
-  v[kMuPlastic] = s.mu_p;
-  v[kPressure] = s.p;
-  v[kDamage] = s.D;
-  v[kPlasticStrain] = s.eps_p;
-  v[kTemperature] = s.theta;
-  v[kFailed] = s.failed ? 1.0 : 0.0;
-}
-
-HjcState unpack(const double *v)
-{
-  HjcState s;
-  std::copy(v + kDeviator, v + kDeviator + 9, s.s.data());
-  s.rho = v[kDensity];
-  s.mu_max = v[kMuMax];
-  s.mu_p = v[kMuPlastic];
-  s.p = v[kPressure];
-  s.D = v[kDamage];
-  s.eps_p = v[kPlasticStrain];
-  s.theta = v[kTemperature];
-  s.failed = v[kFailed] != 0.0;
-  return s;
-}
+// HjcState in packing order (the order of restart files)
+constexpr auto kState = state_codec<HjcState>(
+    state_field("deviatoric_stress", "deviatoric Cauchy stress (Pa)", [](auto &s) -> auto & { return s.s; }),
+    state_field("density", "mass density (kg/m^3)", [](auto &s) -> auto & { return s.rho; }),
+    state_field("mu_max", "largest volumetric strain rho/rho_0 - 1 reached", [](auto &s) -> auto & { return s.mu_max; }),
+    state_field("mu_plastic", "plastic volumetric strain of crushing", [](auto &s) -> auto & { return s.mu_p; }),
+    state_field("pressure", "pressure, positive in compression (Pa)", [](auto &s) -> auto & { return s.p; }),
+    state_field("damage", "damage D", [](auto &s) -> auto & { return s.D; }),
+    state_field("plastic_strain", "equivalent plastic strain", [](auto &s) -> auto & { return s.eps_p; }),
+    state_field("temperature", "temperature (K)", [](auto &s) -> auto & { return s.theta; }),
+    state_field("failed", "1 once D reached 1", [](auto &s) -> auto & { return s.failed; }));
+static_assert(kState.size() == 17, "restart files of hjc_concrete hold 17 doubles a point");
+// the slots read without unpacking (every element, every step)
+constexpr int kDeviator = kState.offset("deviatoric_stress"), kDensity = kState.offset("density"),
+              kMuMax = kState.offset("mu_max"), kMuPlastic = kState.offset("mu_plastic"),
+              kPressure = kState.offset("pressure"), kDamage = kState.offset("damage"),
+              kPlasticStrain = kState.offset("plastic_strain"), kTemperature = kState.offset("temperature"),
+              kFailed = kState.offset("failed");
 
 class HjcMaterial : public ElementMaterial {
  public:
   explicit HjcMaterial(const HjcParameters &p) : m_(p) {}
   std::string model() const override { return hjc_schema().model; }
   double reference_density() const override { return m_.rho_0; }
-  int state_size() const override { return kSize; }
-  void init_state(double *state, double theta0) const override { pack(initial_hjc_state(m_, theta0), state); }
+  int state_size() const override { return kState.size(); }
+  StateLayout state_layout() const override { return kState.layout(); }
+  void init_state(double *state, double theta0) const override { kState.pack(initial_hjc_state(m_, theta0), state); }
   PointResult update(double *state, const Mat3 &L, double dt, double, const PointExtent &) const override
   {
-    HjcState s = unpack(state);
+    HjcState s = kState.unpack(state);
     const HjcUpdate u = hjc_update(m_, L, dt, s);
-    pack(s, state);
+    kState.pack(s, state);
     PointResult r;
     r.sigma = u.sigma;
     r.sound_speed = u.sound_speed;

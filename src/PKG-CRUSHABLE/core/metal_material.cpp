@@ -1,8 +1,10 @@
-// The Johnson-Cook metal (johnson_cook.h) as an ElementMaterial: its state packed into 16 doubles.
+// The Johnson-Cook metal (johnson_cook.h) as an ElementMaterial: its state packed into 16 doubles by
+// name (state_layout.h).
 #include "element_material.h"
 #include "parameter_file.h"
 
 #include "johnson_cook.h"
+#include "state_layout.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,52 +12,46 @@
 namespace crushable {
 namespace {
 
-// where each part of MetalState lies in the packed doubles (s column-major), with the pressure last
-enum MetalSlot { kDeviator = 0, kPlasticStrain = 9, kTemperature, kEnergy, kDamage, kDensity, kFailed, kPressure, kMetalStateSize };
-static_assert(kMetalStateSize == 16, "restart files of johnson_cook_metal hold 16 doubles a point");
+// What a metal point stores: its MetalState and the pressure of its last update (for stress()).
+struct MetalPoint {
+  MetalState state;
+  double p = 0.0;
+};
 
-void pack(const MetalState &s, double pressure, double *v)
-{
-  std::copy(s.s.data(), s.s.data() + 9, v + kDeviator);
-  v[kPlasticStrain] = s.eps_p;
-  v[kTemperature] = s.theta;
-  v[kEnergy] = s.e;
-  v[kDamage] = s.D;
-  v[kDensity] = s.rho;
-  v[kFailed] = s.failed ? 1.0 : 0.0;
-  v[kPressure] = pressure;
-}
+// MetalPoint in packing order (the order of restart files), the pressure last
+constexpr auto kState = state_codec<MetalPoint>(
+    state_field("deviatoric_stress", "deviatoric Cauchy stress (Pa)", [](auto &m) -> auto & { return m.state.s; }),
+    state_field("plastic_strain", "equivalent plastic strain", [](auto &m) -> auto & { return m.state.eps_p; }),
+    state_field("temperature", "temperature (K)", [](auto &m) -> auto & { return m.state.theta; }),
+    state_field("internal_energy", "specific internal energy from the reference state (J/kg)", [](auto &m) -> auto & { return m.state.e; }),
+    state_field("damage", "Johnson-Cook damage D", [](auto &m) -> auto & { return m.state.D; }),
+    state_field("density", "mass density (kg/m^3)", [](auto &m) -> auto & { return m.state.rho; }),
+    state_field("failed", "1 once D reached 1 with fracture on", [](auto &m) -> auto & { return m.state.failed; }),
+    state_field("pressure", "pressure, positive in compression (Pa)", [](auto &m) -> auto & { return m.p; }));
+static_assert(kState.size() == 16, "restart files of johnson_cook_metal hold 16 doubles a point");
+constexpr int kPressure = kState.offset("pressure"), kTemperature = kState.offset("temperature");
 
-MetalState unpack_metal(const double *v)
-{
-  MetalState s;
-  std::copy(v + kDeviator, v + kDeviator + 9, s.s.data());
-  s.eps_p = v[kPlasticStrain];
-  s.theta = v[kTemperature];
-  s.e = v[kEnergy];
-  s.D = v[kDamage];
-  s.rho = v[kDensity];
-  s.failed = v[kFailed] != 0.0;
-  return s;
-}
+MetalState unpack_metal(const double *v) { return kState.unpack(v).state; }
 
 class MetalMaterial : public ElementMaterial {
  public:
   explicit MetalMaterial(const MetalParameters &p) : m_(p) {}
   std::string model() const override { return johnson_cook_schema().model; }
   double reference_density() const override { return m_.rho_0; }
-  int state_size() const override { return kMetalStateSize; }
+  int state_size() const override { return kState.size(); }
+  StateLayout state_layout() const override { return kState.layout(); }
   void init_state(double *state, double theta0) const override
   {
-    MetalState s = initial_metal_state(m_);
-    s.theta = theta0;
-    pack(s, 0.0, state);
+    MetalPoint m{initial_metal_state(m_), 0.0};
+    m.state.theta = theta0;
+    kState.pack(m, state);
   }
   PointResult update(double *state, const Mat3 &L, double dt, double, const PointExtent &) const override
   {
-    MetalState s = unpack_metal(state);
-    const MetalUpdate u = johnson_cook_update(m_, L, dt, s);
-    pack(s, u.pressure, state);
+    MetalPoint m = kState.unpack(state);
+    const MetalUpdate u = johnson_cook_update(m_, L, dt, m.state);
+    m.p = u.pressure;
+    kState.pack(m, state);
     PointResult r;
     r.sigma = u.sigma;
     r.sound_speed = u.sound_speed;

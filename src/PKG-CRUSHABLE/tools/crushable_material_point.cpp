@@ -7,8 +7,12 @@
 //   (file=PATH: rows "t F11 F12 F13 F21 F22 F23 F31 F32 F33"; --steps then sets the time steps)
 //   crushable-material-point MATERIAL dense_curves   (clayton_concrete only)
 //   prints the fully compacted pressure of (18) and of (59) against chi, F^E = (1 - chi) 1 (Fig. 2)
+//   crushable-material-point MATERIAL state_variables
+//   lists the model's named internal state variables: name, offset, size, meaning (the names of
+//   fix crushable/tet's output/state)
 #include "core/concrete_model.h"
 #include "core/deformation_history.h"
+#include "core/element_material.h"
 #include "core/input_error.h"
 #include "core/material_point.h"
 
@@ -25,7 +29,8 @@ namespace {
   std::cerr << "crushable-material-point: " << why << "\n"
             << "usage: crushable-material-point MATERIAL HISTORY [--compression|--tension] [--rate R]\n"
             << "       [--strain E] [--steps N] [--theta T] [--length H] [--out FILE]\n"
-            << "HISTORY: uniaxial_strain | uniaxial_stress | simple_shear | hydrostatic | file=PATH\n";
+            << "HISTORY: uniaxial_strain | uniaxial_stress | simple_shear | hydrostatic | file=PATH\n"
+            << "       crushable-material-point MATERIAL dense_curves | state_variables\n";
   std::exit(2);
 }
 
@@ -83,6 +88,13 @@ int main(int argc, char **argv)
   try {
     if (history == "dense_curves") {
       write_dense_curves(std::cout, material);
+      return 0;
+    }
+    if (history == "state_variables") {
+      const auto m = crushable::load_element_material(material);
+      std::cout << "# " << m->model() << ": " << m->state_size() << " doubles a point\n# name offset size meaning\n";
+      for (const auto &v : m->state_layout())
+        std::cout << v.name << " " << v.offset << " " << v.size << " " << v.meaning << "\n";
       return 0;
     }
     if (history == "uniaxial_strain") spec.kind = crushable::HistoryKind::UniaxialStrain;
