@@ -295,6 +295,8 @@ void PairCrushableSph::compute(int eflag, int vflag)
   const bool advance = update->setupflag == 0;
   if (advance) {
     sum_velocity_gradients();
+    update_ids.resize(lists.inum());
+    update_gradients.resize(lists.inum());
     for (int ii = 0; ii < lists.inum(); ++ii) {
       const int i = lists.atom(ii);
       const double *si = &sums[kSums * i];
@@ -307,9 +309,11 @@ void PairCrushableSph::compute(int eflag, int vflag)
       // the corrected gradient is exact for a linear field; the plain one is the force's conjugate,
       // so that the forces' work equals the stress power (energy conserved; doc/pair_crushable_sph.rst)
       const int count = static_cast<int>(si[18]);
-      elements->update_particle(i, correction ? crushable::corrected_velocity_gradient(A, K, count) : A);
-      fill(i);
+      update_ids[ii] = i;
+      update_gradients[ii] = correction ? crushable::corrected_velocity_gradient(A, K, count) : A;
     }
+    elements->update_particles(update_ids, update_gradients);
+    for (int ii = 0; ii < lists.inum(); ++ii) fill(lists.atom(ii));
     comm->forward_comm(this);
   }
 

@@ -57,6 +57,8 @@ class PairCrushableSph : public Pair {
   // per local+ghost particle, this step: the kernel sums A (9), K (9) and the neighbour count
   std::vector<double> sums;
   static constexpr int kSums = 19;
+  std::vector<int> update_ids;    // the local particles and their velocity gradients, one batch
+  std::vector<Eigen::Matrix3d> update_gradients;    // for fix crushable/tet's update_particles
   std::vector<double> vmax2;   // largest |v_i - v_j|^2 over the pairs of each particle seen here
   static constexpr double kNoNeighbour = -1.0;    // vmax2 of a particle without a pair this step
   CrushableNeighbourLists lists{crushable::Sides::once};    // of the particles, each pair once

@@ -37,6 +37,17 @@ struct PointScalars {
 // PointResult::failure of an update whose velocity gradient was not finite, for every model
 inline constexpr const char *kNonFiniteVelocityGradient = "the velocity gradient is not finite (a NaN velocity or position)";
 
+// A batch of points of one material, advanced together over [t, t + dt] (ElementMaterial::advance).
+struct PointBatch {
+  int size = 0;
+  double *const *state = nullptr;          // each point's packed state, updated in place
+  const Mat3 *L = nullptr;                 // each point's velocity gradient over the step
+  const PointExtent *extent = nullptr;     // each point's size (the crack band of softening laws)
+  double dt = 0.0;
+  double t = 0.0;                          // the step's start
+  PointResult *result = nullptr;           // out: each point's stress, energies, rate, wave speed, failure
+};
+
 class ElementMaterial {
  public:
   virtual ~ElementMaterial() = default;
@@ -50,6 +61,13 @@ class ElementMaterial {
   // One explicit step under L over [t, t + dt], state in place; `extent` is the size of the body the
   // point stands for (the crack-band width of softening laws).
   virtual PointResult update(double *state, const Mat3 &L, double dt, double t, const PointExtent &extent) const = 0;
+  // The same step for a batch of points, the entry point of the element and particle passes; by
+  // default point by point through update. A model that vectorises it across the batch must give
+  // update's results to round-off.
+  virtual void advance(const PointBatch &b) const
+  {
+    for (int k = 0; k < b.size; ++k) b.result[k] = update(b.state[k], b.L[k], b.dt, b.t, b.extent[k]);
+  }
   // Cauchy stress stored in the state (the result of the last update).
   virtual Mat3 stress(const double *state) const = 0;
   virtual PointScalars scalars(const double *state) const = 0;
