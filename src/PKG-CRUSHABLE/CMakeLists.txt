@@ -33,7 +33,6 @@ add_library(crushableplugin MODULE
   fix_crushable_fragments_output.cpp
   fix_crushable_tet.cpp
   fix_crushable_tet_energy_guard.cpp
-  fix_crushable_tet_elements.cpp
   fix_crushable_tet_erosion.cpp
   fix_crushable_tet_particles.cpp
   fix_crushable_vtk.cpp

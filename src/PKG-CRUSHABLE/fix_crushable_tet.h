@@ -312,47 +312,15 @@ class FixCrushableTet : public Fix {
   void check_restart_materials(const std::vector<RestartMaterial> &written);
   void initialise_states();
   void lumped_masses(bool during_run);
-  // the element pass (fix_crushable_tet_elements.cpp): element_loop takes the local elements in
-  // blocks through named steps, the material update of a block as one batch per body
   void element_loop(bool advance);
-  struct ElementPass {
-    bool advance = false;    // update the materials (false: set-up, the stored stresses' forces)
-    bool erosion = false;
-    double t_start = 0.0;
-    crushable::BulkViscosity viscosity;
-  };
-  struct ElementStep {
-    // None: not an element of this fix; Stopped: a failure was recorded; ErodesNow: inverted or
-    // flattened, a particle without an update; Acts: updated (advance) and acting on its nodes
-    enum class Fate { None, Stopped, ErodesNow, Acts } fate = Fate::None;
-    int i = -1;
-    int j[4] = {-1, -1, -1, -1};
-    std::array<Eigen::Vector3d, 4> X, V;
-    crushable::TetGeometry g, gm;    // now and at mid-step
-    Eigen::Matrix3d L, sigma_old;
-    double own_trace = 0.0;          // tr L of the element itself (with volumetric nodal too)
-    crushable::PointResult r;
-  };
-  static constexpr int kBlock = 16;
-  std::vector<ElementStep> block;
-  std::vector<double *> batch_states;
-  std::vector<Eigen::Matrix3d> batch_gradients;
-  std::vector<crushable::PointExtent> batch_extents;
-  std::vector<ElementStep *> batch_steps;
-  std::vector<crushable::PointResult> batch_results;
-  struct ParticleStep {
-    bool acts = false;    // false: a failure was recorded before the update
-    double volume = 0.0;    // the SPH quadrature weight before the update
-    Eigen::Matrix3d sigma_old;
-    crushable::PointResult r;
-  };
-  std::vector<ParticleStep> particle_steps;
-  std::vector<int> batch_members;    // the batch's particles, as indices into particle_steps
-  void element_kinematics(int i, const ElementPass &pass, ElementStep &e);
-  void element_materials(const ElementPass &pass, int count);
-  void element_finish(const ElementPass &pass, ElementStep &e);
-  void book_element_energies(const ElementStep &e, double q);
-  void element_time_step(const ElementPass &pass, const ElementStep &e, double c);
+  // the particles' batch (update_particles): entry k is particle ids[k]
+  std::vector<char> particle_acts;    // false: a failure was recorded before the update
+  std::vector<double> particle_weight;    // the SPH quadrature weight before the update
+  std::vector<Eigen::Matrix3d> particle_sigma_old;
+  std::vector<double *> particle_state;
+  std::vector<crushable::PointExtent> particle_extent;
+  std::vector<crushable::PointResult> particle_result;
+  std::vector<int> batch_index;    // one body's particles among them
   void check_step_limit();
   bool find_nodes(int i, int *j);
   // The nodes' atom indices of each local element, looked up once per reneighbouring: between two,

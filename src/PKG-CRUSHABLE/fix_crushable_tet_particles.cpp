@@ -66,65 +66,62 @@ void FixCrushableTet::update_particles(const std::vector<int> &ids, const std::v
   const double dt = update->dt;
   const double t_start = update->atime + (update->ntimestep - update->atimestep - 1) * dt;
   const std::size_t n = ids.size();
-  particle_steps.resize(n);
+  particle_acts.assign(n, 0);
+  particle_weight.resize(n);
+  particle_sigma_old.resize(n);
+  particle_state.resize(n);
+  particle_extent.resize(n);
+  particle_result.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     const int i = ids[k];
-    ParticleStep &p = particle_steps[k];
     // a NaN position finds no SPH neighbours and would leave L finite: the particle is checked itself
     const double *x = atom->x[i], *v = atom->v[i];
-    p.acts = std::isfinite(x[0] + x[1] + x[2] + v[0] + v[1] + v[2]);
-    if (!p.acts) {
+    if (!std::isfinite(x[0] + x[1] + x[2] + v[0] + v[1] + v[2])) {
       fail(fmt::format("fix crushable/tet: particle {} has a non-finite position or velocity at step {}; it came "
                        "from outside the particles (an input velocity, a variable, another fix or pair): check those",
                        atom->tag[i], update->ntimestep));
       continue;
     }
-    p.sigma_old = particle_stress(i);
-    p.volume = particle_volume(i);
+    particle_acts[k] = 1;
+    particle_sigma_old[k] = particle_stress(i);
+    particle_weight[k] = particle_volume(i);
+    particle_state[k] = &state[i][kHeader];
+    // a particle's crack band is its own size
+    particle_extent[k] = crushable::PointExtent{nullptr, 0, std::cbrt(particle_weight[k])};
   }
   for (std::size_t b = 0; b < bodies.size(); ++b) {
-    batch_states.clear();
-    batch_gradients.clear();
-    batch_extents.clear();
-    batch_members.clear();
-    for (std::size_t k = 0; k < n; ++k) {
-      const int i = ids[k];
-      if (!particle_steps[k].acts || static_cast<std::size_t>(state[i][kMaterial]) != b + 1) continue;
-      batch_states.push_back(&state[i][kHeader]);
-      batch_gradients.push_back(L[k]);
-      // a particle's crack band is its own size
-      batch_extents.push_back(crushable::PointExtent{nullptr, 0, std::cbrt(particle_steps[k].volume)});
-      batch_members.push_back(static_cast<int>(k));
-    }
-    if (batch_members.empty()) continue;
-    batch_results.resize(batch_members.size());
+    batch_index.clear();
+    for (std::size_t k = 0; k < n; ++k)
+      if (particle_acts[k] && static_cast<std::size_t>(state[ids[k]][kMaterial]) == b + 1)
+        batch_index.push_back(static_cast<int>(k));
+    if (batch_index.empty()) continue;
     crushable::PointBatch batch;
-    batch.size = static_cast<int>(batch_members.size());
-    batch.state = batch_states.data();
-    batch.L = batch_gradients.data();
-    batch.extent = batch_extents.data();
+    batch.size = static_cast<int>(batch_index.size());
+    batch.index = batch_index.data();
+    batch.state = particle_state.data();
+    batch.L = L.data();
+    batch.extent = particle_extent.data();
     batch.dt = dt;
     batch.t = t_start;
-    batch.result = batch_results.data();
+    batch.result = particle_result.data();
     bodies[b].material->advance(batch);
-    for (std::size_t m = 0; m < batch_members.size(); ++m) particle_steps[batch_members[m]].r = batch_results[m];
   }
   for (std::size_t k = 0; k < n; ++k) {
-    const ParticleStep &p = particle_steps[k];
-    if (!p.acts) continue;
+    if (!particle_acts[k]) continue;
     const int i = ids[k];
-    const crushable::PointResult &r = p.r;
+    const crushable::PointResult &r = particle_result[k];
     if (!r.reliable) {
       fail(fmt::format("fix crushable/tet: the material update of particle {} ({}) failed at step {}: {}; {}",
                        atom->tag[i], body_of(i).file, update->ntimestep, r.failure, kMaterialFailureAdvice));
       continue;
     }
+    const double volume = particle_weight[k];
     const crushable::PointScalars s = body_of(i).material->scalars(&state[i][kHeader]);
-    energy[WORK] += dt * p.volume * crushable::ddot(0.5 * (p.sigma_old + r.sigma), crushable::sym(L[k]));
-    energy[PLASTIC] += p.volume * r.plastic_work;
-    energy[DAMAGE_HEAT] += p.volume * r.damage_heat;
-    energy[FRACTURE] += p.volume * r.fracture_energy;
-    energy[COMPACTION] += p.volume * r.compaction_work;
-    write_output(i, s, r.sigma, p.volume);
+    energy[WORK] += dt * volume * crushable::ddot(0.5 * (particle_sigma_old[k] + r.sigma), crushable::sym(L[k]));
+    energy[PLASTIC] += volume * r.plastic_work;
+    energy[DAMAGE_HEAT] += volume * r.damage_heat;
+    energy[FRACTURE] += volume * r.fracture_energy;
+    energy[COMPACTION] += volume * r.compaction_work;
+    write_output(i, s, r.sigma, volume);
   }
 }

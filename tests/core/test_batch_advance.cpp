@@ -32,7 +32,11 @@ TEST(BatchAdvance, EqualsPointByPointUpdatesOnRandomHistories)
     std::vector<double *> states(kPoints);
     std::vector<crushable::PointExtent> extents(kPoints, crushable::PointExtent{nullptr, 0, 2e-3});
     std::vector<crushable::PointResult> results(kPoints);
-    for (int k = 0; k < kPoints; ++k) states[k] = &batched[k * n];
+    std::vector<int> index(kPoints);
+    for (int k = 0; k < kPoints; ++k) {
+      states[k] = &batched[k * n];
+      index[k] = kPoints - 1 - k;    // members in another order than the arrays
+    }
     std::vector<Mat3> base(kPoints);
     for (Mat3 &b : base)
       for (int c = 0; c < 9; ++c) b(c % 3, c / 3) = rate(gen);
@@ -41,6 +45,7 @@ TEST(BatchAdvance, EqualsPointByPointUpdatesOnRandomHistories)
       for (int k = 0; k < kPoints; ++k) L[k] = base[k] * std::cos(0.02 * step + k);
       crushable::PointBatch b;
       b.size = kPoints;
+      b.index = index.data();
       b.state = states.data();
       b.L = L.data();
       b.extent = extents.data();

@@ -37,9 +37,12 @@ struct PointScalars {
 // PointResult::failure of an update whose velocity gradient was not finite, for every model
 inline constexpr const char *kNonFiniteVelocityGradient = "the velocity gradient is not finite (a NaN velocity or position)";
 
-// A batch of points of one material, advanced together over [t, t + dt] (ElementMaterial::advance).
+// A batch of points of one material, advanced together over [t, t + dt] (ElementMaterial::advance):
+// member k of the batch is entry index[k] of the arrays state, L, extent and result, so that a pass
+// can hand over the members of one material among its points without copying them.
 struct PointBatch {
   int size = 0;
+  const int *index = nullptr;              // the members' entries in the arrays below
   double *const *state = nullptr;          // each point's packed state, updated in place
   const Mat3 *L = nullptr;                 // each point's velocity gradient over the step
   const PointExtent *extent = nullptr;     // each point's size (the crack band of softening laws)
@@ -66,7 +69,10 @@ class ElementMaterial {
   // update's results to round-off.
   virtual void advance(const PointBatch &b) const
   {
-    for (int k = 0; k < b.size; ++k) b.result[k] = update(b.state[k], b.L[k], b.dt, b.t, b.extent[k]);
+    for (int k = 0; k < b.size; ++k) {
+      const int p = b.index[k];
+      b.result[p] = update(b.state[p], b.L[p], b.dt, b.t, b.extent[p]);
+    }
   }
   // Cauchy stress stored in the state (the result of the last update).
   virtual Mat3 stress(const double *state) const = 0;
