@@ -25,7 +25,6 @@
 #include "error.h"
 #include "group.h"
 #include "input.h"
-#include "math_const.h"
 #include "update.h"
 
 #include <algorithm>
@@ -34,7 +33,6 @@
 
 using namespace LAMMPS_NS;
 using namespace LAMMPS_NS::CrushableMesh;
-using MathConst::MY_PI;
 
 namespace {
 
@@ -185,8 +183,7 @@ void CrushableReadMesh::command(int narg, char **arg)
       hi[d] = std::max(hi[d], table.x[3 * i + d]);
     }
 
-  // atom types: nodes of body b are type b + 1, its element carriers type nbodies + b + 1 and the
-  // particles its eroded elements become (fix crushable/tet) type 2 nbodies + b + 1
+  // atom types: nodes, element carriers and the particles they erode into, per body (CrushableMesh::atom_type)
   const int ntypes_needed = 3 * nbodies;
   if (!domain->box_exist) {
     create_box_around(lo, hi, ntypes_needed, margin);
@@ -239,7 +236,7 @@ void CrushableReadMesh::command(int narg, char **arg)
     double xi[3] = {table.x[3 * i], table.x[3 * i + 1], table.x[3 * i + 2]};
     if (!in_subdomain(xi)) return;
     const int body = table.body[i];
-    atom->avec->create_atom(body + 1, xi);
+    atom->avec->create_atom(CrushableMesh::atom_type(CrushableMesh::AtomKind::Node, body, nbodies), xi);
     const int n = atom->nlocal - 1;
     atom->tag[n] = tag_offset + table.tag[i];
     atom->mask[n] |= nodes_bit | body_bit[body];
@@ -259,7 +256,7 @@ void CrushableReadMesh::command(int narg, char **arg)
   auto create_element = [&](bigint e) {
     double c[3] = {centroid[3 * e], centroid[3 * e + 1], centroid[3 * e + 2]};
     if (!in_subdomain(c)) return;
-    atom->avec->create_atom(nbodies + table.tet_body[e] + 1, c);
+    atom->avec->create_atom(CrushableMesh::atom_type(CrushableMesh::AtomKind::Element, table.tet_body[e], nbodies), c);
     const int n = atom->nlocal - 1;
     atom->tag[n] = element_tag0 + static_cast<tagint>(e) + 1;
     atom->mask[n] |= elements_bit;
@@ -275,7 +272,7 @@ void CrushableReadMesh::command(int narg, char **arg)
     // the pinball of pair crushable/contact, on the surface only: interior elements stay out of the
     // contact's (size-based) neighbour lists until erosion exposes them (fix crushable/tet)
     if (atom->radius_flag)
-      atom->radius[n] = (atom->mask[n] & surface_bit) ? std::cbrt(3.0 * table.tet_volume[e] / (4.0 * MY_PI)) : 0.0;
+      atom->radius[n] = (atom->mask[n] & surface_bit) ? CrushableMesh::pinball_radius(table.tet_volume[e]) : 0.0;
     if (atom->rmass_flag) atom->rmass[n] = 0.0;    // the element's mass lives on its nodes
   };
 
@@ -308,7 +305,9 @@ void CrushableReadMesh::command(int narg, char **arg)
       utils::logmesg(lmp, "  {} nodes of no tetrahedron (geometry points) were skipped\n", norphans);
     for (int b = 0; b < nbodies; ++b)
       utils::logmesg(lmp, "  body {}: nodes atom type {}, elements atom type {}, particles atom type {}\n",
-                     table.body_names[b], b + 1, nbodies + b + 1, 2 * nbodies + b + 1);
+                     table.body_names[b], CrushableMesh::atom_type(CrushableMesh::AtomKind::Node, b, nbodies),
+                     CrushableMesh::atom_type(CrushableMesh::AtomKind::Element, b, nbodies),
+                     CrushableMesh::atom_type(CrushableMesh::AtomKind::Particle, b, nbodies));
     for (const auto &f : table.face_names) utils::logmesg(lmp, "  face group {}\n", f);
   }
 }

@@ -397,7 +397,8 @@ void FixCrushableTet::find_body_names()
   std::vector<bigint> counts((kGroups + 1) * (nbody + 1), 0), all(counts.size(), 0);
   for (int i = 0; i < atom->nlocal; ++i) {
     const bool node = atom->mask[i] & nodes_bit;
-    const int b = node && atom->type[i] <= nbody ? atom->type[i] - 1 : -1;
+    const bool node_type = CrushableMesh::kind_of_type(atom->type[i], nbody) == CrushableMesh::AtomKind::Node;
+    const int b = node && node_type ? CrushableMesh::body_of_type(atom->type[i], nbody) : -1;
     if (b >= 0) ++counts[kGroups * (nbody + 1) + b];
     for (int g = 0; g < kGroups; ++g)
       if (group->names[g] && (atom->mask[i] & group->bitmask[g])) {
@@ -569,9 +570,11 @@ int FixCrushableTet::body_count()
     error->all(FLERR, "fix crushable/tet: no mesh; use crushable/read_mesh first");
   int mine = 0, all = 0;
   for (int i = 0; i < atom->nlocal; ++i) {
-    const int above = atom->type[i] - atom->ivector[conn.body][i] - 1;
-    if (atom->mask[i] & group->bitmask[ielements]) mine = std::max(mine, above);
-    else if (atom->mask[i] & group->bitmask[iparticles]) mine = std::max(mine, above / 2);
+    const int body = atom->ivector[conn.body][i];
+    if (atom->mask[i] & group->bitmask[ielements])
+      mine = std::max(mine, CrushableMesh::bodies_of_carrier(atom->type[i], body, false));
+    else if (atom->mask[i] & group->bitmask[iparticles])
+      mine = std::max(mine, CrushableMesh::bodies_of_carrier(atom->type[i], body, true));
   }
   MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MAX, world);
   return all;

@@ -16,6 +16,8 @@
 
 #include "fix_crushable_tet.h"
 
+#include "crushable_mesh_arrays.h"
+
 #include "core/erosion.h"
 #include "core/tet_element.h"
 
@@ -28,15 +30,6 @@
 
 #include <cmath>
 #include <vector>
-
-namespace {
-// radius of the sphere of volume V: the pinball of pair crushable/contact
-double pinball_radius(double volume)
-{
-  return std::cbrt(3.0 * volume / (4.0 * 3.14159265358979323846));
-}
-}    // namespace
-
 
 using namespace LAMMPS_NS;
 using crushable::Vec3d;
@@ -91,11 +84,11 @@ void FixCrushableTet::convert_eroded()
       v[i][d] = p.velocity[d];
       f[i][d] = force[d];
     }
-    // carriers of body b have type nbodies + b + 1, its particles 2 nbodies + b + 1
-    const int nbodies = atom->type[i] - atom->ivector[body_index][i] - 1;
-    atom->type[i] += nbodies;
+    const int body = atom->ivector[body_index][i];
+    const int nbodies = CrushableMesh::bodies_of_carrier(atom->type[i], body, false);
+    atom->type[i] = CrushableMesh::atom_type(CrushableMesh::AtomKind::Particle, body, nbodies);
     atom->mask[i] = (atom->mask[i] & ~(elements_bit | surface_bit)) | particles_bit;
-    atom->radius[i] = pinball_radius(atom->dvector[volume_index][i]);
+    atom->radius[i] = CrushableMesh::pinball_radius(atom->dvector[volume_index][i]);
     state[i][kReleaseRadius] = state[i][kContactRadius];
     state[i][kContactRadius] = kNewParticle;
     state[i][kConversionStep] = static_cast<double>(update->ntimestep);
@@ -130,7 +123,7 @@ void FixCrushableTet::expose_neighbours()
   for (int i = 0; i < atom->nlocal; ++i)
     if (exposed[i] > 0.0 && (atom->mask[i] & elements_bit) && !(atom->mask[i] & surface_bit)) {
       atom->mask[i] |= surface_bit;
-      atom->radius[i] = pinball_radius(atom->dvector[volume_index][i]);
+      atom->radius[i] = CrushableMesh::pinball_radius(atom->dvector[volume_index][i]);
       state[i][kContactRadius] = kNewParticle;    // the contact sets it to its clearance
     }
 }

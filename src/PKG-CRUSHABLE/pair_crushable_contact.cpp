@@ -41,7 +41,6 @@
 #include "core/free_surface_distance.h"
 
 #include "atom.h"
-#include "math_const.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -58,7 +57,6 @@
 #include <limits>
 
 using namespace LAMMPS_NS;
-using MathConst::MY_PI;
 
 PairCrushableContact::PairCrushableContact(LAMMPS *lmp) :
     Pair(lmp), elements(nullptr), estar(nullptr), rmax(0.0), nodes_index(-1), faces_index(-1), elements_bit(0),
@@ -158,7 +156,7 @@ void PairCrushableContact::init_style()
   double rmine = 0.0;
   for (int i = 0; i < atom->nlocal; ++i)
     if (atom->mask[i] & (elements_bit | particles_bit))
-      rmine = std::max(rmine, std::cbrt(3.0 * elements->reference_volume(i) / (4.0 * MY_PI)));
+      rmine = std::max(rmine, CrushableMesh::pinball_radius(elements->reference_volume(i)));
   nbodies = std::max(1, elements->body_count());
   MPI_Allreduce(&rmine, &rmax, 1, MPI_DOUBLE, MPI_MAX, world);
   // no list from LAMMPS: the pair searches its pinballs alone (a pair within r_i + r_j + skin)
@@ -181,17 +179,17 @@ double PairCrushableContact::init_one(int i, int j)
 
 int PairCrushableContact::body(int i) const
 {
-  return (atom->type[i] - 1) % nbodies;
+  return CrushableMesh::body_of_type(atom->type[i], nbodies);
 }
 
 bool PairCrushableContact::is_node(int i) const
 {
-  return (atom->type[i] - 1) / nbodies == 0;
+  return CrushableMesh::kind_of_type(atom->type[i], nbodies) == CrushableMesh::AtomKind::Node;
 }
 
 int PairCrushableContact::element_type(int b) const
 {
-  return nbodies + b + 1;
+  return CrushableMesh::atom_type(CrushableMesh::AtomKind::Element, b, nbodies);
 }
 
 // The reach r_i + r_j of a pair, of their contact radii (at most their pinballs' radii).

@@ -155,10 +155,11 @@ void PairCrushableSph::init_style()
   lists.invalidate();
 }
 
-// particles of body b have atom type 2 nbodies + b + 1 (crushable/read_mesh)
 double PairCrushableSph::init_one(int i, int j)
 {
-  const bool particles = (i - 1) / nbodies == 2 && (j - 1) / nbodies == 2;
+  using CrushableMesh::AtomKind;
+  const bool particles = CrushableMesh::kind_of_type(i, nbodies) == AtomKind::Particle &&
+                         CrushableMesh::kind_of_type(j, nbodies) == AtomKind::Particle;
   return particles ? 2.0 * hmax : 0.0;
 }
 
@@ -272,7 +273,7 @@ void PairCrushableSph::compute(int eflag, int vflag)
   for (int i = 0; i < nall; ++i) {
     const bool particle = atom->mask[i] & particles_bit;
     reach[i] = particle ? eta * kVolumeOfRadius * atom->radius[i] : -1.0;
-    particle_body[i] = particle ? (atom->type[i] - 1) % nbodies : -1;
+    particle_body[i] = particle ? CrushableMesh::body_of_type(atom->type[i], nbodies) : -1;
   }
   lists.update(lmp, reach);
   // per-atom rows, written (and communicated) for the particles only: the other rows are not read
