@@ -29,7 +29,11 @@ constexpr auto kState = state_codec<MetalPoint>(
     state_field("failed", "1 once D reached 1 with fracture on", [](auto &m) -> auto & { return m.state.failed; }),
     state_field("pressure", "pressure, positive in compression (Pa)", [](auto &m) -> auto & { return m.p; }));
 static_assert(kState.size() == 16, "restart files of johnson_cook_metal hold 16 doubles a point");
-constexpr int kPressure = kState.offset("pressure"), kTemperature = kState.offset("temperature");
+// the slots read without unpacking (every element, every step)
+constexpr int kDeviator = kState.offset("deviatoric_stress"), kPlasticStrain = kState.offset("plastic_strain"),
+              kTemperature = kState.offset("temperature"), kDamage = kState.offset("damage"),
+              kDensity = kState.offset("density"), kFailed = kState.offset("failed"),
+              kPressure = kState.offset("pressure");
 
 MetalState unpack_metal(const double *v) { return kState.unpack(v).state; }
 
@@ -64,20 +68,21 @@ class MetalMaterial : public ElementMaterial {
                                            "or position)";
     return r;
   }
+  // stress and scalars read the packed state without unpacking it: they are called for every
+  // element every step (the old stress of the work, the per-atom output)
   Mat3 stress(const double *state) const override
   {
-    return unpack_metal(state).s - state[kPressure] * Mat3::Identity();
+    return Eigen::Map<const Mat3>(state + kDeviator) - state[kPressure] * Mat3::Identity();
   }
   PointScalars scalars(const double *state) const override
   {
-    const MetalState s = unpack_metal(state);
     PointScalars o;
     o.pressure = state[kPressure];
-    o.damage = s.D;
-    o.temperature = s.theta;
-    o.plastic_strain = s.eps_p;
-    o.density = s.rho;
-    o.failed = s.failed ? 1.0 : 0.0;
+    o.damage = state[kDamage];
+    o.temperature = state[kTemperature];
+    o.plastic_strain = state[kPlasticStrain];
+    o.density = state[kDensity];
+    o.failed = state[kFailed] != 0.0 ? 1.0 : 0.0;
     return o;
   }
   double sound_speed(const double *state) const override
