@@ -1,4 +1,4 @@
-// ElementMaterial::advance (a batch of points, the element and particle passes' entry point) against
+// ElementMaterial::advance (a batch of points, the particles' update's entry point) against
 // update point by point, for every registered model along random histories: the same states and
 // results to the bit (to round-off once a model vectorises its batch).
 #include "core/element_material.h"

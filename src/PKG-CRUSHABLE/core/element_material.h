@@ -64,9 +64,9 @@ class ElementMaterial {
   // One explicit step under L over [t, t + dt], state in place; `extent` is the size of the body the
   // point stands for (the crack-band width of softening laws).
   virtual PointResult update(double *state, const Mat3 &L, double dt, double t, const PointExtent &extent) const = 0;
-  // The same step for a batch of points, the entry point of the element and particle passes; by
-  // default point by point through update. A model that vectorises it across the batch must give
-  // update's results to round-off.
+  // The same step for a batch of points (the particles' update calls it, one batch per body; the
+  // element pass still calls update); by default point by point through update. A model that
+  // vectorises it across the batch must give update's results to round-off.
   virtual void advance(const PointBatch &b) const
   {
     for (int k = 0; k < b.size; ++k) {
