@@ -2,9 +2,13 @@
 //   build/bin/bench_material_point
 #include "core/concrete_model.h"
 #include "core/concrete_parameters.h"
+#include "core/element_material.h"
 #include "core/johnson_cook.h"
+#include "core/johnson_cook_lanes.h"
 
 #include <benchmark/benchmark.h>
+
+#include <vector>
 
 namespace {
 
@@ -89,8 +93,61 @@ void BM_JohnsonCookPlastic(benchmark::State &bs)
   bs.SetItemsProcessed(bs.iterations());
 }
 
+// The same Johnson-Cook plastic flow for 1024 points through the material's element interface:
+// point by point (update) and as one batch (advance, on the vector lanes of johnson_cook_lanes.h).
+// Each point has its own gradient, so that the lanes do not see one point 1024 times.
+void run_4340_points(benchmark::State &bs, bool batch)
+{
+  const auto mat = crushable::load_element_material(CRUSHABLE_POTENTIALS "/steel_4340.crushable");
+  constexpr int kPoints = 1024;
+  const int n = mat->state_size();
+  std::vector<double> prepared(kPoints * n);
+  std::vector<Mat3> L(kPoints);
+  std::vector<crushable::PointExtent> extent(kPoints);
+  for (int k = 0; k < kPoints; ++k) {
+    mat->init_state(&prepared[k * n], 294.0);
+    L[k] = shear(1000.0 * (1.0 + 1e-3 * k)) - 10.0 * Mat3::Identity();
+    for (int i = 0; i < 100; ++i) mat->update(&prepared[k * n], L[k], 1e-7, 0.0, extent[k]);    // past yield
+  }
+  std::vector<double> states = prepared;
+  std::vector<double *> rows(kPoints);
+  std::vector<int> index(kPoints);
+  for (int k = 0; k < kPoints; ++k) {
+    rows[k] = &states[k * n];
+    index[k] = k;
+  }
+  std::vector<crushable::PointResult> result(kPoints);
+  crushable::PointBatch b;
+  b.size = kPoints;
+  b.index = index.data();
+  b.state = rows.data();
+  b.L = L.data();
+  b.extent = extent.data();
+  b.dt = 1e-9;
+  b.result = result.data();
+  int k = 0;
+  for (auto _ : bs) {
+    if (batch) {
+      mat->advance(b);
+    } else {
+      for (int p = 0; p < kPoints; ++p) result[p] = mat->update(rows[p], L[p], b.dt, 0.0, extent[p]);
+    }
+    benchmark::DoNotOptimize(result.data());
+    if (++k == 100) {
+      states = prepared;
+      k = 0;
+    }
+  }
+  bs.SetItemsProcessed(bs.iterations() * kPoints);
+  bs.SetLabel(batch ? crushable::johnson_cook_lanes_isa() : "scalar");
+}
+void BM_JohnsonCookPlasticPointByPoint(benchmark::State &bs) { run_4340_points(bs, false); }
+void BM_JohnsonCookPlasticBatch(benchmark::State &bs) { run_4340_points(bs, true); }
+
 }    // namespace
 
+BENCHMARK(BM_JohnsonCookPlasticPointByPoint);
+BENCHMARK(BM_JohnsonCookPlasticBatch);
 BENCHMARK(BM_ConcreteElastic);
 BENCHMARK(BM_JohnsonCookPlastic);
 BENCHMARK(BM_ConcreteIntactPlastic);

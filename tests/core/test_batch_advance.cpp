@@ -1,11 +1,14 @@
 // ElementMaterial::advance (a batch of points, the particles' update's entry point) against
 // update point by point, for every registered model along random histories: the same states and
-// results to the bit (to round-off once a model vectorises its batch).
+// results, to the bit for the models whose batch is the point-by-point loop, to round-off for
+// Johnson-Cook's, whose batch runs on vector lanes (test_johnson_cook_lanes.cpp).
 #include "core/element_material.h"
 #include "core/material_registry.h"
 
 #include "gtest/gtest.h"
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 #include <string>
 #include <vector>
@@ -14,13 +17,27 @@ namespace {
 
 using crushable::Mat3;
 
+// a and b, values of the same quantity, equal to the bit (exact) or within round-off of its size
+void expect_same(double a, double b, double size, bool exact, const char *what, const char *file)
+{
+  if (exact)
+    EXPECT_EQ(a, b) << what << " of " << file;
+  else
+    EXPECT_LE(std::fabs(a - b), 1e-11 * std::max({std::fabs(a), std::fabs(b), size})) << what << " of " << file;
+}
+
 TEST(BatchAdvance, EqualsPointByPointUpdatesOnRandomHistories)
 {
-  const char *const files[] = {"SAC7_oriented_cracks_friction.crushable", "SAC7.crushable", "tungsten_alloy.crushable",
-                               "steel_4340.crushable", "SAC7_hjc.crushable"};
+  struct Case {
+    const char *file;
+    bool exact;
+  };
+  const Case cases[] = {{"SAC7_oriented_cracks_friction.crushable", true}, {"SAC7.crushable", true},
+                        {"tungsten_alloy.crushable", false}, {"steel_4340.crushable", false},
+                        {"SAC7_hjc.crushable", true}};
   constexpr int kPoints = 11, kSteps = 300;
   const double dt = 2e-8;
-  for (const char *f : files) {
+  for (const auto &[f, exact] : cases) {
     const auto mat = crushable::load_element_material(std::string(CRUSHABLE_POTENTIALS "/") + f);
     const int n = mat->state_size();
     std::vector<double> batched(kPoints * n), single(kPoints * n);
@@ -53,18 +70,36 @@ TEST(BatchAdvance, EqualsPointByPointUpdatesOnRandomHistories)
       b.t = step * dt;
       b.result = results.data();
       mat->advance(b);
+      std::vector<crushable::PointResult> expected(kPoints);
+      for (int k = 0; k < kPoints; ++k) expected[k] = mat->update(&single[k * n], L[k], dt, step * dt, extents[k]);
       for (int k = 0; k < kPoints; ++k) {
-        const crushable::PointResult r = mat->update(&single[k * n], L[k], dt, step * dt, extents[k]);
-        ASSERT_EQ(r.reliable, results[k].reliable) << f << " point " << k << " step " << step;
-        EXPECT_EQ(r.sigma, results[k].sigma) << f;
-        EXPECT_EQ(r.sound_speed, results[k].sound_speed) << f;
-        EXPECT_EQ(r.plastic_work, results[k].plastic_work) << f;
-        EXPECT_EQ(r.damage_heat, results[k].damage_heat) << f;
-        EXPECT_EQ(r.fracture_energy, results[k].fracture_energy) << f;
-        EXPECT_EQ(r.compaction_work, results[k].compaction_work) << f;
-        EXPECT_EQ(r.equivalent_rate, results[k].equivalent_rate) << f;
+        const crushable::PointResult &r = expected[k], &got = results[k];
+        ASSERT_EQ(r.reliable, got.reliable) << f << " point " << k << " step " << step;
+        const double stress = std::max(r.sigma.norm(), got.sigma.norm());
+        for (int q = 0; q < 9; ++q) expect_same(got.sigma.data()[q], r.sigma.data()[q], stress, exact, "stress", f);
+        expect_same(got.sound_speed, r.sound_speed, 0.0, exact, "wave speed", f);
+        // the energies of a step within round-off of the step's stress work |sigma| eps_dot dt (the
+        // plastic work sigma_y (q - sigma_y) / 3G of a point just past yield is a difference)
+        const double work = stress * r.equivalent_rate * dt;
+        expect_same(got.plastic_work, r.plastic_work, work, exact, "plastic work", f);
+        expect_same(got.damage_heat, r.damage_heat, work, exact, "damage heat", f);
+        expect_same(got.fracture_energy, r.fracture_energy, work, exact, "fracture energy", f);
+        expect_same(got.compaction_work, r.compaction_work, work, exact, "compaction work", f);
+        expect_same(got.equivalent_rate, r.equivalent_rate, 0.0, exact, "equivalent rate", f);
       }
-      ASSERT_EQ(batched, single) << f << " step " << step;
+      if (exact) {
+        ASSERT_EQ(batched, single) << f << " step " << step;
+      } else {
+        // each state variable within round-off of its largest size over the points
+        for (int q = 0; q < n; ++q) {
+          double size = 0.0;
+          for (int k = 0; k < kPoints; ++k)
+            size = std::max({size, std::fabs(batched[k * n + q]), std::fabs(single[k * n + q])});
+          for (int k = 0; k < kPoints; ++k)
+            ASSERT_LE(std::fabs(batched[k * n + q] - single[k * n + q]), 1e-11 * size)
+                << f << " state slot " << q << " point " << k << " step " << step;
+        }
+      }
     }
     // the histories reached past the elastic range
     double damage = 0.0;

@@ -4,6 +4,7 @@
 #include "parameter_file.h"
 
 #include "johnson_cook.h"
+#include "johnson_cook_lanes.h"
 #include "state_layout.h"
 
 #include <algorithm>
@@ -31,7 +32,8 @@ constexpr auto kState = state_codec<MetalPoint>(
 static_assert(kState.size() == 16, "restart files of johnson_cook_metal hold 16 doubles a point");
 // the slots read without unpacking (every element, every step)
 constexpr int kDeviator = kState.offset("deviatoric_stress"), kPlasticStrain = kState.offset("plastic_strain"),
-              kTemperature = kState.offset("temperature"), kDamage = kState.offset("damage"),
+              kTemperature = kState.offset("temperature"), kEnergy = kState.offset("internal_energy"),
+              kDamage = kState.offset("damage"),
               kDensity = kState.offset("density"), kFailed = kState.offset("failed"),
               kPressure = kState.offset("pressure");
 
@@ -39,7 +41,7 @@ MetalState unpack_metal(const double *v) { return kState.unpack(v).state; }
 
 class MetalMaterial : public ElementMaterial {
  public:
-  explicit MetalMaterial(const MetalParameters &p) : m_(p) {}
+  explicit MetalMaterial(const MetalParameters &p) : m_(p), lanes_(johnson_cook_lane_constants(p)) {}
   std::string model() const override { return johnson_cook_schema().model; }
   double reference_density() const override { return m_.rho_0; }
   int state_size() const override { return kState.size(); }
@@ -67,6 +69,53 @@ class MetalMaterial : public ElementMaterial {
                                          : "the velocity gradient or the time step is not finite (a NaN velocity "
                                            "or position)";
     return r;
+  }
+  // kLanePoints points at a time through the vector lanes (johnson_cook_lanes.h); a point whose step
+  // leaves the lanes' common path, or that has failed, takes update
+  void advance(const PointBatch &b) const override
+  {
+    if (!(b.dt > 0.0) || !std::isfinite(b.dt)) return ElementMaterial::advance(b);
+    JohnsonCookLanes io;
+    int member[kLanePoints];
+    for (int first = 0; first < b.size; first += kLanePoints) {
+      const int n = std::min(kLanePoints, b.size - first);
+      for (int k = 0; k < kLanePoints; ++k) {    // the columns past n repeat the last point
+        member[k] = b.index[first + std::min(k, n - 1)];
+        const double *st = b.state[member[k]];
+        const double *L = b.L[member[k]].data();
+        for (int q = 0; q < 9; ++q) {
+          io.L[q][k] = L[q];
+          io.s[q][k] = st[kDeviator + q];
+        }
+        io.eps_p[k] = st[kPlasticStrain];
+        io.theta[k] = st[kTemperature];
+        io.e[k] = st[kEnergy];
+        io.D[k] = st[kDamage];
+        io.rho[k] = st[kDensity];
+      }
+      johnson_cook_lanes(lanes_, b.dt, io);
+      for (int k = 0; k < n; ++k) {
+        const int p = member[k];
+        double *st = b.state[p];
+        if (io.scalar[k] != 0.0 || st[kFailed] != 0.0) {
+          b.result[p] = update(st, b.L[p], b.dt, b.t, b.extent[p]);
+          continue;
+        }
+        for (int q = 0; q < 9; ++q) st[kDeviator + q] = io.s[q][k];
+        st[kPlasticStrain] = io.eps_p[k];
+        st[kTemperature] = io.theta[k];
+        st[kEnergy] = io.e[k];
+        st[kDamage] = io.D[k];
+        st[kDensity] = io.rho[k];
+        st[kPressure] = io.p[k];
+        PointResult &r = b.result[p];
+        r = PointResult{};
+        r.sigma = stress(st);
+        r.sound_speed = io.sound_speed[k];
+        r.plastic_work = io.plastic_work[k];
+        r.equivalent_rate = io.equivalent_rate[k];
+      }
+    }
   }
   // stress and scalars read the packed state without unpacking it: they are called for every
   // element every step (the old stress of the work, the per-atom output)
@@ -99,6 +148,7 @@ class MetalMaterial : public ElementMaterial {
 
  private:
   MetalParameters m_;
+  JohnsonCookLaneConstants lanes_;
 };
 
 }    // namespace
