@@ -47,6 +47,7 @@ add_library(crushableplugin MODULE
   crushable_read_mesh.cpp
   fix_crushable_fragments_output.cpp
   fix_crushable_tet.cpp
+  fix_crushable_tet_elements.cpp
   fix_crushable_tet_energy_guard.cpp
   fix_crushable_tet_erosion.cpp
   fix_crushable_tet_particles.cpp

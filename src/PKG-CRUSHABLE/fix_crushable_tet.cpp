@@ -8,6 +8,7 @@
 ------------------------------------------------------------------------- */
 
 #include "fix_crushable_tet.h"
+#include "fix_crushable_tet_nodes.h"
 
 #include "crushable_mesh_arrays.h"
 
@@ -40,6 +41,8 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 using crushable::Mat3;
 using crushable::Vec3d;
+using crushable_tet::gather;
+using crushable_tet::mid_step;
 
 namespace {
 // the per-atom array's columns before those of output/state (doc/fix_crushable_tet.rst)
@@ -53,34 +56,8 @@ const char *const kKeywords[] = {"material", "temperature", "dt/safety", "viscos
 constexpr int kVectorSize = 14;
 // an element whose stable step is below this fraction of the mesh's typical one is warned about
 constexpr double kSliverFactor = 0.1;
-// an element whose stable step falls below this fraction of the first set-up's smallest one has
-// flattened or been crushed without inverting: it would shrink every later step towards zero (the
-// run crawls on forever instead of failing), so the run stops and names it
-constexpr double kCollapseFactor = 1.0e-3;
 // volumetric nodal: default share of the nodal average in the elements' dilatation and pressure
 constexpr double kNodalBlend = 1.0;
-// how many elements ahead the element loop prefetches the nodes' data (prefetch_nodes)
-constexpr int kPrefetchAhead = 8;
-
-// Positions and velocities of the nodes j of an element. LAMMPS allocates x and v as one contiguous
-// block each (Memory::create), so node j's row starts at x[0] + 3 j: read so, the load of the row
-// pointer x[j] does not stand between the node index and its data (see prefetch_nodes).
-void gather(double **x, double **v, const int *j, std::array<Vec3d, 4> &X, std::array<Vec3d, 4> &V)
-{
-  const double *x0 = x[0], *v0 = v[0];
-  for (int k = 0; k < 4; ++k) {
-    X[k] = Eigen::Map<const Vec3d>(x0 + 3 * j[k]);
-    V[k] = Eigen::Map<const Vec3d>(v0 + 3 * j[k]);
-  }
-}
-
-// The mid-step geometry x(n+1/2) = x(n+1) - dt/2 v(n+1/2), on which the velocity gradient is taken.
-std::array<Vec3d, 4> mid_step(const std::array<Vec3d, 4> &X, const std::array<Vec3d, 4> &V, double dt)
-{
-  std::array<Vec3d, 4> Xm;
-  for (int k = 0; k < 4; ++k) Xm[k] = X[k] - 0.5 * dt * V[k];
-  return Xm;
-}
 }    // namespace
 
 FixCrushableTet::FixCrushableTet(LAMMPS *lmp, int narg, char **arg) :
@@ -785,200 +762,6 @@ void FixCrushableTet::average_dilatation()
   sum_over_nodes();
   for (int i = 0; i < nall; ++i)
     if (nodal_weight[i] > 0.0) nodal_mean[i] /= nodal_weight[i];
-}
-
-// One pass over the local elements. advance: update the material over the step and add the
-// internal forces; otherwise only the forces of the stored stresses (setup, no state change).
-void FixCrushableTet::element_loop(bool advance)
-{
-  double **x = atom->x, **v = atom->v;
-  const double dt = update->dt;
-  const double t_start = update->atime + (update->ntimestep - update->atimestep - (advance ? 1 : 0)) * dt;
-  const crushable::BulkViscosity bv{visc_quadratic, visc_linear};
-  dt_stable = std::numeric_limits<double>::infinity();
-  dt_stable_element = 0;
-  eroded.clear();
-  pending_forces.clear();
-  const bool erosion = advance && erosion_criterion.strain > 0.0;
-  refresh_node_index();
-  for (int i = 0; i < atom->nlocal; ++i) {
-    if (i + kPrefetchAhead < atom->nlocal) prefetch_nodes(node_index[i + kPrefetchAhead]);
-    int j[4];
-    if (!element_nodes(i, j)) continue;
-    std::array<Vec3d, 4> X, V;
-    gather(atom->x, atom->v, j, X, V);
-    const auto &mat = *body_of(i).material;
-    double *st = &state[i][kHeader];
-    const crushable::TetGeometry g = crushable::tet_geometry(X);
-    // a NaN from elsewhere must stop the run here, not erode into a particle and spread
-    if (!std::isfinite(g.volume)) {
-      fail(non_finite_node(i, j, X, "position"));
-      continue;
-    }
-    if (erosion && erodes(i, g, atom->dvector[volume_index][i])) {    // inverted or flattened
-      eroded.push_back(i);
-      continue;
-    }
-    if (!(g.volume > 0.0)) {
-      fail(fmt::format("fix crushable/tet: element {} is inverted (volume {:.3e} m^3) at step {}; "
-                       "the time step is too large or the mesh too distorted", atom->tag[i], g.volume,
-                       update->ntimestep));
-      continue;
-    }
-    Mat3 sigma, L = Mat3::Zero();
-    double c, q = 0.0, own_trace = 0.0;
-    if (advance) {
-      const crushable::TetGeometry gm = crushable::tet_geometry(mid_step(X, V, dt));
-      if (!std::isfinite(gm.volume)) {
-        fail(non_finite_node(i, j, V, "velocity"));
-        continue;
-      }
-      if (erosion && !(gm.volume > 0.0)) {
-        eroded.push_back(i);
-        continue;
-      }
-      if (!(gm.volume > 0.0)) {
-        fail(fmt::format("fix crushable/tet: element {} inverted during step {}; reduce the time step",
-                         atom->tag[i], update->ntimestep));
-        continue;
-      }
-      L = crushable::tet_velocity_gradient(gm, V);
-      own_trace = L.trace();
-      if (nodal_dilatation) {
-        const double trbar = 0.25 * (nodal_mean[j[0]] + nodal_mean[j[1]] + nodal_mean[j[2]] + nodal_mean[j[3]]);
-        L += nodal_blend * (trbar - own_trace) / 3.0 * Mat3::Identity();
-      }
-      const Mat3 sigma_old = mat.stress(st);
-      // X: the crack-band width of softening laws is the element's spread across the crack
-      const crushable::PointResult r = mat.update(st, L, dt, t_start, crushable::PointExtent{X.data(), 4});
-      if (!r.reliable) {
-        fail(fmt::format("fix crushable/tet: the material update of element {} ({}) failed at step {}: {}; "
-                         "{}", atom->tag[i], body_of(i).file,
-                         update->ntimestep, r.failure, kMaterialFailureAdvice));
-        continue;
-      }
-      sigma = r.sigma;
-      c = r.sound_speed;
-      const double rho = mat.reference_density() * atom->dvector[volume_index][i] / gm.volume;
-      // the bulk viscosity acts on the element's own dilatation (with volumetric nodal too: it then
-      // damps the elements' checkerboard modes, which the averaged pressure does not see)
-      q = crushable::bulk_viscosity_pressure(bv, rho, gm.min_altitude, c, own_trace);
-      const Mat3 D = crushable::sym(L);
-      // stress work by the trapezoidal rule: exact for a linear elastic step, so that kinetic
-      // energy + work is conserved by an elastic body up to the O(dt^2) of the time integration
-      energy[WORK] += dt * gm.volume * (crushable::ddot(0.5 * (sigma_old + sigma), D) - q * own_trace);
-      energy[VISCOUS] -= dt * gm.volume * q * own_trace;
-      energy[PLASTIC] += gm.volume * r.plastic_work;
-      energy[DAMAGE_HEAT] += gm.volume * r.damage_heat;
-      energy[FRACTURE] += gm.volume * r.fracture_energy;
-      energy[COMPACTION] += gm.volume * r.compaction_work;
-      // an element that reaches its erosion strain still acts this step; it becomes a particle at
-      // the end of the step (end_of_step)
-      if (erosion) {
-        accumulate_erosion_strain(i, r.equivalent_rate * dt);
-        // a failed metal element keeps no shear strength and would flatten: it goes on as a
-        // particle (Johnson-Cook's element deletion at D = 1, but keeping mass and momentum)
-        if (erodes(i, g, atom->dvector[volume_index][i]) ||
-            (erosion_criterion.failed && mat.scalars(st).failed != 0.0))
-          eroded.push_back(i);
-      }
-    } else {
-      sigma = mat.stress(st);
-      c = mat.sound_speed(st);
-    }
-    if (nodal_dilatation)    // the pressure waits for its nodal average (add_nodal_pressure_forces)
-      pending_forces.push_back({i, {j[0], j[1], j[2], j[3]}, sigma - q * Mat3::Identity(), -sigma.trace() / 3.0, g});
-    else
-      add_element_forces(g, j, sigma - q * Mat3::Identity());
-    const double dt_element = crushable::tet_stable_time_step(bv, g.min_altitude, c, own_trace);
-    if (dt_element < dt_stable) {
-      dt_stable = dt_element;
-      dt_stable_element = atom->tag[i];
-    }
-    // (an element that becomes a particle at the end of this step is exempt)
-    if (advance && dt_element < kCollapseFactor * dt_reference && (eroded.empty() || eroded.back() != i))
-      fail(fmt::format("fix crushable/tet: at step {} element {} at ({:.4g}, {:.4g}, {:.4g}) m needs a time step "
-                       "of {:.3e} s, {:.0f} times below the run's first {:.3e} s (smallest altitude {:.3e} m, wave "
-                       "speed {:.0f} m/s): it has flattened or been crushed, and the run would crawl; let such "
-                       "elements erode (keywords erosion and erosion/altitude, and erosion/failed yes for failed "
-                       "metal; 'erosion none' keeps them) or refine the mesh there",
-                       update->ntimestep, atom->tag[i], 0.25 * (X[0][0] + X[1][0] + X[2][0] + X[3][0]),
-                       0.25 * (X[0][1] + X[1][1] + X[2][1] + X[3][1]), 0.25 * (X[0][2] + X[1][2] + X[2][2] + X[3][2]),
-                       dt_element, dt_reference / dt_element, dt_reference, g.min_altitude, c));
-    if (!advance) {
-      if (step_limit.count == 0 || dt_element < step_limit.dt) {
-        step_limit.dt = dt_element;
-        step_limit.altitude = g.min_altitude;
-        step_limit.speed = c;
-        step_limit.element = atom->tag[i];
-        for (int d = 0; d < 3; ++d) step_limit.centroid[d] = 0.25 * (X[0][d] + X[1][d] + X[2][d] + X[3][d]);
-      }
-      step_limit.log_sum += std::log(dt_element);
-      ++step_limit.count;
-    }
-    // the carrier follows its element, so that it migrates with it
-    for (int d = 0; d < 3; ++d) {
-      x[i][d] = 0.25 * (X[0][d] + X[1][d] + X[2][d] + X[3][d]);
-      v[i][d] = 0.25 * (V[0][d] + V[1][d] + V[2][d] + V[3][d]);
-    }
-    write_output(i, mat.scalars(st), sigma, g.volume);
-  }
-  stop_if_failed();
-  if (nodal_dilatation) add_nodal_pressure_forces();
-}
-
-// Internal forces of an element's stress on its four nodes j (rows as in gather).
-void FixCrushableTet::add_element_forces(const crushable::TetGeometry &g, const int *j, const Mat3 &stress)
-{
-  const auto fe = crushable::tet_internal_forces(g, stress);
-  for (int k = 0; k < 4; ++k) Eigen::Map<Vec3d>(atom->f[0] + 3 * j[k]) += fe[k];
-}
-
-// volumetric nodal, the forces' half: each element's forces take, in place of its own pressure p_e,
-//   p~_e = beta mean over its 4 nodes of p_a + (1 - beta) p_e,  p_a = sum_e (V_e / 4) p_e / sum_e V_e / 4,
-// the transpose of the averaging that gave the material its tr L (average_dilatation). Then the
-// power of the forces, sum_e V_e p~_e tr L_e = sum_a p_a W_a tr_a (beta part), equals the work the
-// material was given, sum_e V_e p_e tr~_e, up to the half step between the volumes weighing the two
-// averages (mid-step there, current here): the averaged pressure is energy-conjugate.
-void FixCrushableTet::add_nodal_pressure_forces()
-{
-  const int nall = atom->nlocal + atom->nghost;
-  nodal_weight.assign(nall, 0.0);
-  nodal_mean.assign(nall, 0.0);
-  for (const PendingForce &e : pending_forces)
-    for (const int a : e.nodes) {
-      nodal_weight[a] += 0.25 * e.geometry.volume;
-      nodal_mean[a] += 0.25 * e.geometry.volume * e.pressure;
-    }
-  sum_over_nodes();
-  for (int a = 0; a < nall; ++a)
-    if (nodal_weight[a] > 0.0) nodal_mean[a] /= nodal_weight[a];
-  for (const PendingForce &e : pending_forces) {
-    const int *j = e.nodes;
-    const double p_nodal = 0.25 * (nodal_mean[j[0]] + nodal_mean[j[1]] + nodal_mean[j[2]] + nodal_mean[j[3]]);
-    const double p_used = nodal_blend * p_nodal + (1.0 - nodal_blend) * e.pressure;
-    add_element_forces(e.geometry, j, e.stress + (e.pressure - p_used) * Mat3::Identity());
-    // the output columns give the stress the element acts with (pressure and normal stresses)
-    double *o = peratom[e.element];
-    o[0] += p_used - e.pressure;
-    for (int d = 8; d < 11; ++d) o[d] += e.pressure - p_used;
-  }
-  pending_forces.clear();
-}
-
-// Asks the cache for the positions, velocities and forces of the nodes of an element a few ahead
-// in the element loop: they are scattered over the per-atom arrays, and the loop waited on them.
-// LAMMPS allocates x, v and f as one contiguous block each (Memory::create), so the address of node
-// j's data is &x[0][3 j] without loading the row pointer x[j].
-void FixCrushableTet::prefetch_nodes(const std::array<int, 4> &nodes) const
-{
-  double *x0 = atom->x[0], *v0 = atom->v[0], *f0 = atom->f[0];
-  for (const int j : nodes) {
-    if (j < 0) continue;
-    __builtin_prefetch(x0 + 3 * j);
-    __builtin_prefetch(v0 + 3 * j);
-    __builtin_prefetch(f0 + 3 * j, 1);
-  }
 }
 
 void FixCrushableTet::write_output(int i, const crushable::PointScalars &s, const Mat3 &sigma, double volume)

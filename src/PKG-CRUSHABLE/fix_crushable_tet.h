@@ -312,7 +312,40 @@ class FixCrushableTet : public Fix {
   void check_restart_materials(const std::vector<RestartMaterial> &written);
   void initialise_states();
   void lumped_masses(bool during_run);
+  // the element pass (fix_crushable_tet_elements.cpp)
   void element_loop(bool advance);
+  struct ElementPass {
+    bool advance = false;    // update the materials (false: set-up, the stored stresses' forces)
+    bool erosion = false;
+    double dt = 0.0, t_start = 0.0;
+    crushable::BulkViscosity viscosity;
+  };
+  // one element between the named steps of the pass
+  struct ElementStep {
+    int i = -1;    // the carrier
+    int j[4];      // its nodes' atom indices
+    std::array<Eigen::Vector3d, 4> X, V;    // their positions and velocities
+    crushable::TetGeometry g, gm;          // now and at mid-step
+    Eigen::Matrix3d L, sigma_old, sigma;    // velocity gradient; stress before and after the update
+    double own_trace = 0.0;    // the element's own tr L (before the nodal average)
+    double c = 0.0, q = 0.0;   // wave speed and bulk viscosity pressure
+    bool erodes = false;       // becomes a particle at the end of this step
+  };
+  // elements of a material with vector lanes, waiting for their batch (update_waiting)
+  struct WaitingElements {
+    const crushable::ElementMaterial *material = nullptr;
+    std::vector<ElementStep> steps;
+    std::vector<double *> state;
+    std::vector<Eigen::Matrix3d> L;
+    std::vector<crushable::PointExtent> extent;
+    std::vector<int> index;
+    std::vector<crushable::PointResult> result;
+  } waiting;
+  bool element_kinematics(int i, const ElementPass &pass, ElementStep &e);
+  void update_waiting(const ElementPass &pass);
+  bool element_response(const ElementPass &pass, ElementStep &e, const crushable::PointResult &r);
+  void element_finish(const ElementPass &pass, const ElementStep &e);
+  void element_time_step(const ElementPass &pass, const ElementStep &e);
   // the particles' batch (update_particles): entry k is particle ids[k]
   std::vector<char> particle_acts;    // false: a failure was recorded before the update
   std::vector<double> particle_weight;    // the SPH quadrature weight before the update

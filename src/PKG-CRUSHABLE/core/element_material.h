@@ -64,9 +64,9 @@ class ElementMaterial {
   // One explicit step under L over [t, t + dt], state in place; `extent` is the size of the body the
   // point stands for (the crack-band width of softening laws).
   virtual PointResult update(double *state, const Mat3 &L, double dt, double t, const PointExtent &extent) const = 0;
-  // The same step for a batch of points (the particles' update calls it, one batch per body; the
-  // element pass still calls update); by default point by point through update. A model that
-  // vectorises it across the batch must give update's results to round-off.
+  // The same step for a batch of points (the particles' update calls it, one batch per body, and
+  // the element pass for models of batch_width() > 1); by default point by point through update.
+  // A model that vectorises it across the batch must give update's results to round-off.
   virtual void advance(const PointBatch &b) const
   {
     for (int k = 0; k < b.size; ++k) {
@@ -74,6 +74,9 @@ class ElementMaterial {
       b.result[p] = update(b.state[p], b.L[p], b.dt, b.t, b.extent[p]);
     }
   }
+  // How many points advance takes at once on vector lanes; 1: none (the element pass then updates
+  // each element as it comes, the fastest for such a model).
+  virtual int batch_width() const { return 1; }
   // Cauchy stress stored in the state (the result of the last update).
   virtual Mat3 stress(const double *state) const = 0;
   virtual PointScalars scalars(const double *state) const = 0;

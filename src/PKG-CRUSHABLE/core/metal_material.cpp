@@ -70,6 +70,7 @@ class MetalMaterial : public ElementMaterial {
                                            "or position)";
     return r;
   }
+  int batch_width() const override { return kLanePoints; }
   // kLanePoints points at a time through the vector lanes (johnson_cook_lanes.h); a point whose step
   // leaves the lanes' common path, or that has failed, takes update
   void advance(const PointBatch &b) const override
