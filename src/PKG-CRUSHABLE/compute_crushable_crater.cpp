@@ -21,7 +21,7 @@
 #include "compute_crushable_crater.h"
 
 #include "crushable_mesh_arrays.h"
-#include "fix_crushable_tet.h"
+#include "crushable_elements.h"
 
 #include "core/element_material.h"
 #include "core/face_coverage.h"
@@ -29,6 +29,7 @@
 #include "atom.h"
 #include "domain.h"
 #include "error.h"
+#include "fix.h"
 #include "group.h"
 #include "modify.h"
 #include "update.h"
@@ -91,7 +92,7 @@ void ComputeCrushableCrater::init()
   auto *fix = modify->get_fix_by_id(fix_id);
   if (!fix || strcmp(fix->style, "crushable/tet") != 0)
     error->all(FLERR, "compute crushable/crater: {} is not the ID of a fix crushable/tet", fix_id);
-  elements = dynamic_cast<FixCrushableTet *>(fix);
+  elements = dynamic_cast<CrushableElements *>(fix);
   const int igroup = group->find(face_group);
   if (igroup < 0) error->all(FLERR, "compute crushable/crater: face group {} does not exist", face_group);
   face_bit = group->bitmask[igroup];

@@ -35,7 +35,7 @@ class ComputeCrushableCrater : public Compute {
   std::vector<unsigned char> rasterise_on_all_ranks(const std::vector<crushable::FaceTriangle> &,
                                                     const crushable::CoverageGrid &);
   std::string fix_id, face_group;
-  class FixCrushableTet *elements;
+  class CrushableElements *elements;    // fix crushable/tet
   int face_bit;
   double damage_threshold;    // D at or above which the face counts as crater
   double centre[2];           // the impact axis in the face plane's two coordinates

@@ -17,7 +17,7 @@
 #include "compute_crushable_energy.h"
 
 #include "crushable_mesh_arrays.h"
-#include "fix_crushable_tet.h"
+#include "crushable_elements.h"
 
 #include "atom.h"
 #include "error.h"
@@ -81,7 +81,7 @@ void ComputeCrushableEnergy::compute_vector()
   vector[0] = ke_all * force->mvv2e;
   vector[1] = elements->compute_vector(0);
   vector[9] = elements->compute_vector(7);
-  vector[10] = dynamic_cast<FixCrushableTet *>(elements)->contact_energy_total();
+  vector[10] = dynamic_cast<CrushableElements *>(elements)->contact_energy_total();
   vector[11] = elements->compute_vector(11);
   vector[2] = vector[0] + vector[1] + vector[9] + vector[10] - vector[11];
   if (!have_reference) {

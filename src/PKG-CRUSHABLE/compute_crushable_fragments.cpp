@@ -33,7 +33,7 @@
 #include "compute_crushable_fragments.h"
 
 #include "crushable_mesh_arrays.h"
-#include "fix_crushable_tet.h"
+#include "crushable_elements.h"
 
 #include "core/concrete_model.h"
 #include "core/crack_planes.h"
@@ -43,6 +43,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "fix.h"
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
@@ -139,7 +140,7 @@ void ComputeCrushableFragments::init()
   auto *fix = modify->get_fix_by_id(fix_id);
   if (!fix || strcmp(fix->style, "crushable/tet") != 0)
     error->all(FLERR, "compute crushable/fragments: {} is not the ID of a fix crushable/tet", fix_id);
-  elements = dynamic_cast<FixCrushableTet *>(fix);
+  elements = dynamic_cast<CrushableElements *>(fix);
 }
 
 // Sums over the local particles and carriers, reduced over the ranks; also the energetic bins.

@@ -32,7 +32,7 @@ class ComputeCrushableFragments : public Compute {
 
  private:
   std::string fix_id;
-  class FixCrushableTet *elements;
+  class CrushableElements *elements;    // fix crushable/tet
   bool by_speed;                  // bins of fragment speed (else of fragment mass)
   std::vector<double> edges;      // bin edges (kg or m/s)
   double nominal_size;            // b of the statistical theory's N = M / (rho_0 b^3) (m)

@@ -12,13 +12,14 @@
 #include "compute_crushable_fragments_atom.h"
 
 #include "crushable_mesh_arrays.h"
-#include "fix_crushable_tet.h"
+#include "crushable_elements.h"
 
 #include "core/element_material.h"
 #include "core/fragments.h"
 
 #include "atom.h"
 #include "error.h"
+#include "fix.h"
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
@@ -51,7 +52,7 @@ void ComputeCrushableFragmentsAtom::init()
   auto *fix = modify->get_fix_by_id(fix_id);
   if (!fix || strcmp(fix->style, "crushable/tet") != 0)
     error->all(FLERR, "compute crushable/fragments/atom: {} is not the ID of a fix crushable/tet", fix_id);
-  elements = dynamic_cast<FixCrushableTet *>(fix);
+  elements = dynamic_cast<CrushableElements *>(fix);
 }
 
 void ComputeCrushableFragmentsAtom::compute_peratom()

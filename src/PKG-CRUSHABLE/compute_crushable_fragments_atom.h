@@ -28,7 +28,7 @@ class ComputeCrushableFragmentsAtom : public Compute {
 
  private:
   std::string fix_id;
-  class FixCrushableTet *elements;
+  class CrushableElements *elements;    // fix crushable/tet
   int nmax;
   double **values;
 };

@@ -14,7 +14,7 @@
 #include "fix_crushable_fragments_output.h"
 
 #include "crushable_mesh_arrays.h"
-#include "fix_crushable_tet.h"
+#include "crushable_elements.h"
 
 #include "core/element_material.h"
 #include "core/fragments.h"
@@ -23,6 +23,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "fix.h"
 #include "group.h"
 #include "modify.h"
 #include "update.h"
@@ -94,7 +95,7 @@ void FixCrushableFragmentsOutput::init()
   auto *fix = modify->get_fix_by_id(fix_id);
   if (!fix || strcmp(fix->style, "crushable/tet") != 0)
     error->all(FLERR, "fix crushable/fragments/output: {} is not the ID of a fix crushable/tet", fix_id);
-  elements = dynamic_cast<FixCrushableTet *>(fix);
+  elements = dynamic_cast<CrushableElements *>(fix);
   if (group->find(CrushableMesh::kParticlesGroup) < 0)
     error->all(FLERR, "fix crushable/fragments/output: no mesh; use crushable/read_mesh first");
 }

@@ -33,7 +33,7 @@ class FixCrushableFragmentsOutput : public Fix {
 
  private:
   std::string fix_id, file;
-  class FixCrushableTet *elements;
+  class CrushableElements *elements;    // fix crushable/tet
   crushable::OutputSchedule schedule;    // snapshots every N steps or every T of simulated time
   bool final_snapshot = true;            // a snapshot at the end of each run
   bigint last_snapshot = -1;             // step of the last snapshot written

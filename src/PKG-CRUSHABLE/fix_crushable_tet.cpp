@@ -960,6 +960,27 @@ double FixCrushableTet::compute_vector(int n)
   return all;
 }
 
+// (the sums as pair crushable/contact has always formed them, so that its lists see the same positions)
+double FixCrushableTet::centre_carrier(int i, const int node[4])
+{
+  double **x = atom->x;
+  double c[3] = {0.0, 0.0, 0.0};
+  for (int k = 0; k < 4; ++k)
+    for (int d = 0; d < 3; ++d) c[d] += 0.25 * x[node[k]][d];
+  double e = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    const double dx = x[node[k]][0] - c[0], dy = x[node[k]][1] - c[1], dz = x[node[k]][2] - c[2];
+    e = std::max(e, std::sqrt(dx * dx + dy * dy + dz * dz));
+  }
+  for (int d = 0; d < 3; ++d) x[i][d] = c[d];
+  return e;
+}
+
+void FixCrushableTet::place_carrier(int i, const double *x)
+{
+  for (int d = 0; d < 3; ++d) atom->x[i][d] = x[d];
+}
+
 double FixCrushableTet::contact_energy_total()
 {
   double all = 0.0;

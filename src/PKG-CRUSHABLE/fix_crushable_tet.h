@@ -17,6 +17,7 @@ FixStyle(crushable/tet,FixCrushableTet);
 #ifndef LMP_FIX_CRUSHABLE_TET_H
 #define LMP_FIX_CRUSHABLE_TET_H
 
+#include "crushable_elements.h"
 #include "fix.h"
 
 #include <array>
@@ -42,24 +43,7 @@ struct ThroughCracks;
 
 namespace LAMMPS_NS {
 
-// Relative energy balance error of compute crushable/energy and the energy guard: the change of the
-// balance over the energy in play, what the bodies started with plus the work done on them (as an
-// explicit code's energy ratio divides by the initial energy plus the external work); the work a
-// drag takes out does not shrink it. 0 while nothing is in play.
-double crushable_balance_error(double total, double reference, double external_work);
-
-// Told by fix crushable/tet, on every rank together, when the step's conversions are done (the
-// new particles and the newly exposed surface flagged on the ghosts too, the positions those of
-// the step's forces): pair crushable/contact counts the contact energy they released then.
-class CrushableConversionListener {
- public:
-  virtual void conversions_done() = 0;
-
- protected:
-  ~CrushableConversionListener() = default;    // never deleted through this
-};
-
-class FixCrushableTet : public Fix {
+class FixCrushableTet : public Fix, public CrushableElements {
  public:
   FixCrushableTet(class LAMMPS *, int, char **);
   ~FixCrushableTet() override;
@@ -95,76 +79,53 @@ class FixCrushableTet : public Fix {
   void unpack_forward_comm(int, int, double *) override;
   double memory_usage() override;
 
-  // ---- for pair crushable/contact ----
-  // Mass of element or particle i (rho_0 V_0), and its reference volume V_0.
-  double carrier_mass(int i) const;
-  double reference_volume(int i) const;
-  // The atom indices of local element i's nodes (the images nearest to it), from the fix's cache;
-  // false (and nothing recorded) when one is not known on this rank.
-  bool cached_nodes(int i, int *j);
-  // Bodies of crushable/read_mesh: nodes of body b (0-based) have atom type b + 1, its elements
-  // nbodies + b + 1, its particles 2 nbodies + b + 1.
-  // Collective; pair styles call it from init_style, before this fix's init.
-  int body_count();
-  // Contact radius of particle or surface element i within its body; kNewParticle until the contact
-  // pair first sets it. release_radius: a new particle's radius as an element (to count the
-  // contact energy the conversion releases).
-  double &contact_radius(int i) { return state[i][kContactRadius]; }
-  double release_radius(int i) const { return state[i][kReleaseRadius]; }
-  // particle i's contact energy on the bodies' surfaces at the last force computation (a
-  // conversion that changes a surface releases it)
-  double &surface_contact_energy(int i) { return state[i][kSurfaceEnergy]; }
-  static constexpr double kNewParticle = -1.0e300;
-  // node i on a body's surface, for the contact's 'bodies faces' (a node's state row holds no
-  // material): its penalty length (0: never on a surface yet) and its offset (<= 0, the depth at
-  // which its contact begins); its contact energy is surface_contact_energy(i)
-  double &node_contact_length(int i) { return state[i][kAltitude0]; }
-  double &node_contact_offset(int i) { return state[i][kContactRadius]; }
+  // ---- CrushableElements (crushable_elements.h): for the pairs, computes and output fixes ----
+  double carrier_mass(int i) const override;
+  double reference_volume(int i) const override;
+  double reference_density(int i) const override;
+  crushable::PointScalars carrier_scalars(int i) const override;
+  crushable::ThroughCracks carrier_through_cracks(int i) const override;
+  bigint conversion_step(int i) const override { return static_cast<bigint>(state[i][kConversionStep]); }
+  bigint particle_count() const override { return nparticles; }
+  const std::vector<std::string> &state_output_names() const override { return output_names; }
+  int body_count() override;
+  bool cached_nodes(int i, int *j) override;
+  double centre_carrier(int i, const int node[4]) override;
+  void place_carrier(int i, const double *x) override;
+  // (fix_crushable_tet_particles.cpp)
+  Eigen::Matrix3d particle_stress(int i) const override;
+  double particle_volume(int i) const override;
+  double particle_sound_speed(int i) const override;
+  void update_particles(const std::vector<int> &ids, const std::vector<Eigen::Matrix3d> &L) override;
+  void add_particle_dissipation(double e) override
+  {
+    energy[WORK] += e;
+    energy[VISCOUS] += e;
+  }
+  void report_particle_time_step(double dt) override { dt_particles = dt; }
+  // the contact's values live in the carrier's state header (a node's row holds no material, so its
+  // length takes the altitude's slot)
+  double &contact_radius(int i) override { return state[i][kContactRadius]; }
+  double release_radius(int i) const override { return state[i][kReleaseRadius]; }
+  double &surface_contact_energy(int i) override { return state[i][kSurfaceEnergy]; }
+  double &node_contact_length(int i) override { return state[i][kAltitude0]; }
+  double &node_contact_offset(int i) override { return state[i][kContactRadius]; }
+  void report_contact_time_step(double dt) override { dt_contact = dt; }
+  void report_contact_overlap(double ratio) override { contact_overlap = ratio; }
+  void report_contact_energy(double e) override { contact_energy = e; }
+  double contact_energy_total() override;
+  void add_conversion_energy(double e) override { energy[EROSION] += e; }
+  void listen_to_conversions(CrushableConversionListener *l) override { conversion_listener = l; }
+  void stop_listening(CrushableConversionListener *l) override
+  {
+    if (conversion_listener == l) conversion_listener = nullptr;
+  }
+
   // what to do when a material update cannot go on (element or particle)
   static constexpr const char *kMaterialFailureAdvice =
       "the point was driven out of its model's range: let crushed elements erode earlier (keywords erosion, "
       "erosion/altitude), lower dt/safety, or check the material file and the impact speed against the "
       "range its constants were fitted for";
-  void report_contact_time_step(double dt) { dt_contact = dt; }
-  // largest pinball overlap of the step, delta / min(r_i, r_j), and the contact's potential energy
-  // of this rank's carriers (every step, so that compute crushable/energy needs no energy tally)
-  void report_contact_overlap(double ratio) { contact_overlap = ratio; }
-  void report_contact_energy(double e) { contact_energy = e; }
-  double contact_energy_total();    // collective
-  // contact energy that a conversion releases (counted with the conversions' kinetic energy)
-  void add_conversion_energy(double e) { energy[EROSION] += e; }
-  void listen_to_conversions(CrushableConversionListener *l) { conversion_listener = l; }
-  void stop_listening(CrushableConversionListener *l)
-  {
-    if (conversion_listener == l) conversion_listener = nullptr;
-  }
-
-  // ---- for the fragment computes: the scalars of element or particle i ----
-  crushable::PointScalars carrier_scalars(int i) const;
-  crushable::ThroughCracks carrier_through_cracks(int i) const;    // the cracks through element i
-  double reference_density(int i) const;
-  // output/state: the state variables of per-atom columns 17, 18, ... (fix crushable/vtk names them)
-  const std::vector<std::string> &state_output_names() const { return output_names; }
-  // Step at which particle i was made (-1: an element).
-  bigint conversion_step(int i) const { return static_cast<bigint>(state[i][kConversionStep]); }
-
-  // ---- for pair crushable/sph: the material of particle i (fix_crushable_tet_particles.cpp) ----
-  Eigen::Matrix3d particle_stress(int i) const;
-  double particle_density(int i) const;
-  double particle_volume(int i) const;    // quadrature weight: min(V_0, m / rho)
-  double particle_sound_speed(int i) const;
-  // Advances the material of particles ids[k] over this step under L[k] (one batch per body); their
-  // stress work goes to the balance.
-  void update_particles(const std::vector<int> &ids, const std::vector<Eigen::Matrix3d> &L);
-  // Work of the particles' artificial viscosity (dissipated).
-  void add_particle_dissipation(double e)
-  {
-    energy[WORK] += e;
-    energy[VISCOUS] += e;
-  }
-  void report_particle_time_step(double dt) { dt_particles = dt; }
-  // particles made so far (the same on every rank)
-  bigint particle_count() const { return nparticles; }
 
   // layout of a carrier's state: a header, then the material's own state
   enum Header {
@@ -354,6 +315,7 @@ class FixCrushableTet : public Fix {
   std::vector<crushable::PointExtent> particle_extent;
   std::vector<crushable::PointResult> particle_result;
   std::vector<int> batch_index;    // one body's particles among them
+  double particle_density(int i) const;    // the particle's material's current density
   void check_step_limit();
   bool find_nodes(int i, int *j);
   // The nodes' atom indices of each local element, looked up once per reneighbouring: between two,

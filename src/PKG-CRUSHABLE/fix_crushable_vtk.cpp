@@ -11,7 +11,7 @@
 #include "fix_crushable_vtk.h"
 
 #include "crushable_mesh_arrays.h"
-#include "fix_crushable_tet.h"
+#include "crushable_elements.h"
 
 #include "core/input_error.h"
 #include "core/vtu_writer.h"
@@ -19,6 +19,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "fix.h"
 #include "group.h"
 #include "modify.h"
 #include "platform.h"
@@ -54,7 +55,7 @@ std::vector<double> gather(const std::vector<double> &mine, MPI_Comm world, int 
 }    // namespace
 
 FixCrushableVtk::FixCrushableVtk(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), tet(nullptr), nodes_index(-1), last_written(-1)
+    Fix(lmp, narg, arg), tet(nullptr), tet_state(nullptr), nodes_index(-1), last_written(-1)
 {
   if (narg < 6)
     error->all(FLERR, "fix crushable/vtk needs: N prefix tet-fix-ID [every T] [final yes|no] [format binary|ascii]");
@@ -107,7 +108,8 @@ void FixCrushableVtk::init()
   Fix *fix = modify->get_fix_by_id(tet_id);
   if (!fix || strcmp(fix->style, "crushable/tet") != 0)
     error->all(FLERR, "fix crushable/vtk: {} is not the ID of a fix crushable/tet", tet_id);
-  tet = static_cast<FixCrushableTet *>(fix);
+  tet = fix;
+  tet_state = dynamic_cast<CrushableElements *>(fix);
   const auto conn = CrushableMesh::find_connectivity(lmp, false);
   if (!conn.found()) error->all(FLERR, "fix crushable/vtk: no mesh; use crushable/read_mesh first");
   nodes_index = conn.nodes;
@@ -187,7 +189,7 @@ void FixCrushableVtk::write_frame()
       crushable::VtuField crack_damage{"crack_damage", 1, {}};    // column 16
       // output/state columns, named after their variable (crack_normal_1[2] -> crack_normal_1_2)
       std::vector<crushable::VtuField> state_fields;
-      for (std::string name : tet->state_output_names()) {
+      for (std::string name : tet_state->state_output_names()) {
         std::replace(name.begin(), name.end(), '[', '_');
         name.erase(std::remove(name.begin(), name.end(), ']'), name.end());
         state_fields.push_back({name, 1, {}});

@@ -32,7 +32,8 @@ class FixCrushableVtk : public Fix {
 
  private:
   std::string prefix, tet_id;
-  class FixCrushableTet *tet;
+  class Fix *tet;                       // fix crushable/tet: its per-atom array
+  class CrushableElements *tet_state;    // the same fix: the names of its output/state columns
   int nodes_index;
   bigint last_written;
   crushable::OutputSchedule schedule;    // frames every N steps or every T of simulated time

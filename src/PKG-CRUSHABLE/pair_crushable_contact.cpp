@@ -36,7 +36,6 @@
 #include "pair_crushable_contact.h"
 
 #include "crushable_mesh_arrays.h"
-#include "fix_crushable_tet.h"
 
 #include "core/free_surface_distance.h"
 
@@ -44,6 +43,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix.h"
 #include "force.h"
 #include "group.h"
 #include "memory.h"
@@ -75,7 +75,7 @@ PairCrushableContact::PairCrushableContact(LAMMPS *lmp) :
 PairCrushableContact::~PairCrushableContact()
 {
   // the fix may be gone already (unfix); find it by its ID
-  if (auto *fix = dynamic_cast<FixCrushableTet *>(modify->get_fix_by_id(fix_id))) fix->stop_listening(this);
+  if (auto *fix = dynamic_cast<CrushableElements *>(modify->get_fix_by_id(fix_id))) fix->stop_listening(this);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -138,7 +138,7 @@ void PairCrushableContact::init_style()
   auto *fix = modify->get_fix_by_id(fix_id);
   if (!fix || strcmp(fix->style, "crushable/tet") != 0)
     error->all(FLERR, "pair_style crushable/contact: {} is not the ID of a fix crushable/tet", fix_id);
-  elements = dynamic_cast<FixCrushableTet *>(fix);
+  elements = dynamic_cast<CrushableElements *>(fix);
   elements->listen_to_conversions(this);
   if (!force->newton_pair) error->all(FLERR, "pair_style crushable/contact needs 'newton on'");
   if (!comm->ghost_velocity)
@@ -214,30 +214,12 @@ bool PairCrushableContact::in_contact_set(int i, int j) const
 // radius[] of the local carriers (elements: their pinball; particles: their contact radius), and the
 // surface elements' centroids of this step's node positions (fix crushable/tet moves its carriers
 // only after the forces; interior ones have no pinball here) and extents, then all on the ghosts by
-// forward communication
-namespace {
-// The centroid c of the element with nodes node (atom indices) and its extent, the distance of its
-// farthest node from c.
-double centroid_and_extent(double **x, const int node[4], double c[3])
-{
-  for (int d = 0; d < 3; ++d) c[d] = 0.0;
-  for (int k = 0; k < 4; ++k)
-    for (int d = 0; d < 3; ++d) c[d] += 0.25 * x[node[k]][d];
-  double e = 0.0;
-  for (int k = 0; k < 4; ++k) {
-    const double dx = x[node[k]][0] - c[0], dy = x[node[k]][1] - c[1], dz = x[node[k]][2] - c[2];
-    e = std::max(e, std::sqrt(dx * dx + dy * dy + dz * dz));
-  }
-  return e;
-}
-}    // namespace
-
+// forward communication (the fix places the carriers: centre_carrier)
 void PairCrushableContact::gather_radii()
 {
   const int nall = atom->nlocal + atom->nghost;
   radius.assign(nall, 0.0);
   extent.assign(nall, 0.0);
-  double **x = atom->x;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (atom->mask[i] & particles_bit) {
       radius[i] = elements->contact_radius(i);
@@ -250,9 +232,7 @@ void PairCrushableContact::gather_radii()
           if (atom->map(tags[k]) < 0) missing_node = tags[k];
         continue;
       }
-      double c[3];
-      extent[i] = centroid_and_extent(x, node, c);
-      for (int d = 0; d < 3; ++d) x[i][d] = c[d];
+      extent[i] = elements->centre_carrier(i, node);
     }
   }
   comm->forward_comm(this);
@@ -264,7 +244,6 @@ void PairCrushableContact::gather_radii()
 // the element's points by the carrier's).
 double PairCrushableContact::element_extent(int i)
 {
-  double **x = atom->x;
   const int *tags = atom->iarray[nodes_index][i];
   int node[4];
   for (int k = 0; k < 4; ++k) {
@@ -272,10 +251,7 @@ double PairCrushableContact::element_extent(int i)
     if (m < 0) return 0.0;
     node[k] = domain->closest_image(i, m);
   }
-  double c[3];
-  const double e = centroid_and_extent(x, node, c);
-  for (int d = 0; d < 3; ++d) x[i][d] = c[d];
-  return e;
+  return elements->centre_carrier(i, node);
 }
 
 // The nodes of element j (local or ghost; the images nearest to it), their positions, and its free
@@ -390,7 +366,7 @@ void PairCrushableContact::set_contact_radii()
       // end (their energy is counted as released by the conversion; its contacts with particles
       // are counted from the particles' side, as a change of the body's surface)
       if (!node_faces && new_i && particle_i && !particle_j && !fresh[j] &&
-          elements->release_radius(i) != FixCrushableTet::kNewParticle && body(i) != body(j))
+          elements->release_radius(i) != CrushableElements::kNewParticle && body(i) != body(j))
         released += energy(i, j, elements->release_radius(i) + radius[j] - d);
       if (!in_contact_set(i, j)) continue;    // particles of one body with pair crushable/sph
       if (!particle_i && particle_j) continue;    // a particle meets the element's faces, not its pinball
@@ -802,7 +778,7 @@ void PairCrushableContact::compute(int eflag, int vflag)
   gather_radii();
   const int nall = atom->nlocal + atom->nghost;
   fresh.resize(nall);
-  for (int i = 0; i < nall; ++i) fresh[i] = radius[i] == FixCrushableTet::kNewParticle;
+  for (int i = 0; i < nall; ++i) fresh[i] = radius[i] == CrushableElements::kNewParticle;
   mark_surface_nodes();
   update_lists();
   mask_at_forces.assign(atom->mask, atom->mask + nall);
@@ -911,7 +887,8 @@ void PairCrushableContact::unpack_forward_comm(int n, int first, double *buf)
   for (int k = first; k < first + n; ++k) {
     radius[k] = buf[m++];
     extent[k] = buf[m++];
-    for (int d = 0; d < 3; ++d) atom->x[k][d] = buf[m++];
+    elements->place_carrier(k, buf + m);
+    m += 3;
   }
 }
 

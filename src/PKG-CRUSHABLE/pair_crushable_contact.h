@@ -14,7 +14,7 @@ PairStyle(crushable/contact,PairCrushableContact);
 #include "core/free_surface_distance.h"
 #include "crushable_neighbour_lists.h"
 #include "crushable_surface_lists.h"
-#include "fix_crushable_tet.h"
+#include "crushable_elements.h"
 #include "pair.h"
 
 #include <Eigen/Core>
@@ -23,7 +23,6 @@ PairStyle(crushable/contact,PairCrushableContact);
 #include <vector>
 
 namespace LAMMPS_NS {
-
 
 class PairCrushableContact : public Pair, public CrushableConversionListener {
  public:
@@ -42,7 +41,7 @@ class PairCrushableContact : public Pair, public CrushableConversionListener {
 
  private:
   std::string fix_id;
-  FixCrushableTet *elements;
+  CrushableElements *elements;    // fix crushable/tet
   // 'bodies faces': the bodies meet node on face (each body's surface nodes against the other
   // bodies' free faces, a penalty layer that thins with the mesh) instead of pinball on pinball
   bool node_faces = false;

@@ -7,7 +7,7 @@
    reference volume) gives it a velocity gradient, normalised so that it is exact for any linear
    velocity field (core/sph_kernel.h), and the material model advances its state under that L as it
    did in the element: failed concrete carries pressure only, intact material keeps its strength.
-   The quadrature weight of a particle is V = min(V_0, m / rho) (FixCrushableTet::particle_volume):
+   The quadrature weight of a particle is V = min(V_0, m / rho) (fix crushable/tet's particle_volume):
    its current volume while compressed, where weights V_0 would overestimate the kernel sums by
    rho / rho_0, and its reference volume V_0 in expansion, where the density of spreading debris
    falls towards zero and weights m / rho would blow the sums up. The forces are the symmetric SPH
@@ -28,13 +28,13 @@
 #include "pair_crushable_sph.h"
 
 #include "crushable_mesh_arrays.h"
-#include "fix_crushable_tet.h"
 
 #include "core/sph_kernel.h"
 
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "fix.h"
 #include "force.h"
 #include "group.h"
 #include "memory.h"
@@ -137,7 +137,7 @@ void PairCrushableSph::init_style()
   auto *fix = modify->get_fix_by_id(fix_id);
   if (!fix || strcmp(fix->style, "crushable/tet") != 0)
     error->all(FLERR, "pair_style crushable/sph: {} is not the ID of a fix crushable/tet", fix_id);
-  elements = dynamic_cast<FixCrushableTet *>(fix);
+  elements = dynamic_cast<CrushableElements *>(fix);
   if (!force->newton_pair) error->all(FLERR, "pair_style crushable/sph needs 'newton on'");
   if (!comm->ghost_velocity) error->all(FLERR, "pair_style crushable/sph needs 'comm_modify vel yes'");
   if (group->find(CrushableMesh::kParticlesGroup) < 0)

@@ -11,6 +11,7 @@ PairStyle(crushable/sph,PairCrushableSph);
 #ifndef LMP_PAIR_CRUSHABLE_SPH_H
 #define LMP_PAIR_CRUSHABLE_SPH_H
 
+#include "crushable_elements.h"
 #include "crushable_neighbour_lists.h"
 #include "pair.h"
 
@@ -20,8 +21,6 @@ PairStyle(crushable/sph,PairCrushableSph);
 #include <vector>
 
 namespace LAMMPS_NS {
-
-class FixCrushableTet;
 
 class PairCrushableSph : public Pair {
  public:
@@ -42,7 +41,7 @@ class PairCrushableSph : public Pair {
 
  private:
   std::string fix_id;
-  FixCrushableTet *elements;
+  CrushableElements *elements;    // fix crushable/tet
   double eta;                  // h = eta V_0^(1/3)
   double alpha, beta;          // Monaghan's artificial viscosity
   bool correction;             // corrected velocity gradient (keyword correction; default no: the raw
