@@ -5,6 +5,7 @@
 #include "core/element_material.h"
 #include "core/johnson_cook.h"
 #include "core/johnson_cook_lanes.h"
+#include "core/vector_lanes.h"
 
 #include <benchmark/benchmark.h>
 
@@ -139,7 +140,7 @@ void run_4340_points(benchmark::State &bs, bool batch)
     }
   }
   bs.SetItemsProcessed(bs.iterations() * kPoints);
-  bs.SetLabel(batch ? crushable::johnson_cook_lanes_isa() : "scalar");
+  bs.SetLabel(batch ? crushable::vector_lanes_isa() : "scalar");
 }
 void BM_JohnsonCookPlasticPointByPoint(benchmark::State &bs) { run_4340_points(bs, false); }
 void BM_JohnsonCookPlasticBatch(benchmark::State &bs) { run_4340_points(bs, true); }

@@ -10,9 +10,10 @@ target_link_libraries(crushable_core PUBLIC Eigen3::Eigen PRIVATE ZLIB::ZLIB)
 set_target_properties(crushable_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(crushable_core PRIVATE -Wall -Wextra -Wpedantic)
 crushable_sanitize(crushable_core)
-# Johnson-Cook's lanes (core/johnson_cook_lanes*.cpp) are xsimd code; on x86-64 an AVX2+FMA copy
-# is built beside the baseline one and chosen at run time on CPUs that have those instructions
-# (its headers only: Debian's CMake target also asks to link xtl, which the lanes do not use)
+# The vector lanes of the batched material updates (core/vector_lanes.h) are xsimd code; on x86-64
+# each model's *_avx2.cpp copy is built with AVX2+FMA beside the baseline one and chosen at run
+# time on CPUs that have those instructions (headers only: Debian's CMake target of xsimd also asks
+# to link xtl, which the lanes do not use)
 find_path(XSIMD_INCLUDE_DIR xsimd/xsimd.hpp)
 if(NOT XSIMD_INCLUDE_DIR)
   message(FATAL_ERROR "xsimd headers not found: install Debian's libxsimd-dev (scripts/crushable setup does)")
@@ -21,9 +22,9 @@ target_include_directories(crushable_core PRIVATE ${XSIMD_INCLUDE_DIR})
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag("-mavx2 -mfma" CRUSHABLE_COMPILER_HAS_AVX2)
 if(CRUSHABLE_COMPILER_HAS_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  set_source_files_properties(core/johnson_cook_lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
-  set_source_files_properties(core/johnson_cook_lanes_avx2.cpp core/johnson_cook_lanes.cpp
-                              PROPERTIES COMPILE_DEFINITIONS CRUSHABLE_LANES_AVX2)
+  file(GLOB CRUSHABLE_AVX2_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_avx2.cpp)
+  set_source_files_properties(${CRUSHABLE_AVX2_SOURCES} PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  target_compile_definitions(crushable_core PRIVATE CRUSHABLE_LANES_AVX2)
 endif()
 
 # ---- the material-point driver (doc/materials.md) ----

@@ -3,6 +3,7 @@
 // both metals; and the cases the lanes must leave to the scalar update.
 #include "core/johnson_cook.h"
 #include "core/johnson_cook_lanes.h"
+#include "core/vector_lanes.h"
 #include "core/metal_parameters.h"
 
 #include "gtest/gtest.h"
@@ -49,8 +50,8 @@ void expect_close(double a, double b, double scale, const char *what)
 
 TEST(JohnsonCookLanes, StepEqualsTheScalarUpdateToRoundOffOnRandomHistories)
 {
-  std::printf("johnson_cook_lanes: %s, %d lanes\n", crushable::johnson_cook_lanes_isa(),
-              crushable::johnson_cook_lane_width());
+  std::printf("vector lanes: %s, %d lanes\n", crushable::vector_lanes_isa(),
+              crushable::vector_lanes_width());
   // the copy this CPU runs and the build's baseline copy
   using Kernel = void (*)(const crushable::JohnsonCookLaneConstants &, double, JohnsonCookLanes &);
   const Kernel kernels[] = {crushable::johnson_cook_lanes, crushable::johnson_cook_lanes_baseline};

@@ -7,8 +7,8 @@
 // its outputs are not to be used: the caller gives that point to johnson_cook_update, which handles
 // every case (fracture, the failed state's no-tension rule, the EOS's limits, large rotations).
 //
-// This header is compiled for several instruction sets (johnson_cook_lanes_*.cpp, chosen at run
-// time), so what it shares with them is plain data.
+// The kernel is compiled for several instruction sets, chosen at run time (vector_lanes.h), so
+// what this header shares with them is plain data.
 #pragma once
 
 namespace crushable {
@@ -41,9 +41,5 @@ void johnson_cook_lanes(const JohnsonCookLaneConstants &c, double dt, JohnsonCoo
 
 // The same on the build's baseline instruction set, whatever the CPU has (the tests run both copies).
 void johnson_cook_lanes_baseline(const JohnsonCookLaneConstants &c, double dt, JohnsonCookLanes &io);
-
-// The instruction set johnson_cook_lanes runs on this CPU ("avx2+fma", "sse2", ...) and its lanes.
-const char *johnson_cook_lanes_isa();
-int johnson_cook_lane_width();
 
 }    // namespace crushable

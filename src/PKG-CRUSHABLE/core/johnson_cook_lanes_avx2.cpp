@@ -1,6 +1,6 @@
 // johnson_cook_lanes for AVX2 with FMA, compiled with -mavx2 -mfma (CMakeLists.txt) and called only
-// on CPUs that have them (johnson_cook_lanes.cpp). It includes nothing but the kernel, so that no
-// inline function shared with the rest of the build is compiled here with those instructions.
+// on CPUs that have them (vector_lanes.h). It includes nothing but the kernel, so that no inline
+// function shared with the rest of the build is compiled here with those instructions.
 #ifdef CRUSHABLE_LANES_AVX2
 #include "johnson_cook_lanes_kernel.h"
 
@@ -8,7 +8,7 @@ namespace crushable {
 
 void johnson_cook_lanes_avx2(const JohnsonCookLaneConstants &c, double dt, JohnsonCookLanes &io)
 {
-  Lanes<xsimd::fma3<xsimd::avx2>>::run(c, dt, io);
+  JohnsonCookKernel<xsimd::fma3<xsimd::avx2>>::run(c, dt, io);
 }
 
 }    // namespace crushable

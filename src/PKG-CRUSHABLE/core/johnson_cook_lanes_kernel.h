@@ -1,40 +1,23 @@
-// The body of johnson_cook_lanes for one instruction set Arch; included only by the
-// johnson_cook_lanes_<isa>.cpp files, each compiled for its own instruction set. Every line mirrors
+// The body of johnson_cook_lanes for one instruction set Arch; included only by
+// johnson_cook_lanes.cpp (the baseline) and johnson_cook_lanes_avx2.cpp (vector_lanes.h). Every line mirrors
 // johnson_cook_update (johnson_cook.cpp) and the helpers it calls; the branches of the scalar code
 // become selects, and what the common path does not cover marks the lane `scalar`.
 #pragma once
 
 #include "johnson_cook_lanes.h"
-
-#include <xsimd/xsimd.hpp>
+#include "lanes_math.h"
 
 namespace crushable {
 namespace {    // internal linkage: each instruction set's copy stays its own
 
 template <class Arch>
-struct Lanes {
-  using V = xsimd::batch<double, Arch>;
-  using Mask = xsimd::batch_bool<double, Arch>;
-  static constexpr int width = static_cast<int>(V::size);
-
-  // 3x3 column-major: (r, c) at r + 3 c
-  static void multiply(const V *a, const V *b, V *out)
-  {
-    for (int c = 0; c < 3; ++c)
-      for (int r = 0; r < 3; ++r) out[r + 3 * c] = a[r] * b[3 * c] + a[r + 3] * b[1 + 3 * c] + a[r + 6] * b[2 + 3 * c];
-  }
-  static V contract(const V *a, const V *b)
-  {
-    V sum = a[0] * b[0];
-    for (int k = 1; k < 9; ++k) sum += a[k] * b[k];
-    return sum;
-  }
-  // x^y for x >= 0 and y > 0 (0 at x = 0, as std::pow gives)
-  static V power(const V &x, double y)
-  {
-    const Mask positive = x > V(0.0);
-    return xsimd::select(positive, xsimd::exp(V(y) * xsimd::log(xsimd::select(positive, x, V(1.0)))), V(0.0));
-  }
+struct JohnsonCookKernel : LaneMath<Arch> {
+  using M = LaneMath<Arch>;
+  using typename M::Mask;
+  using typename M::V;
+  using M::contract;
+  using M::power;
+  using M::width;
 
   struct Eos {
     V pressure, sound_speed;
@@ -71,45 +54,22 @@ struct Lanes {
     for (int q = 0; q < 9; ++q) {
       L[q] = load(io.L[q]);
       s[q] = load(io.s[q]);
-      scalar = scalar | ~xsimd::isfinite(L[q]);
     }
+    scalar = scalar | M::any_not_finite(L);
     const V eps_p = load(io.eps_p), theta = load(io.theta), e = load(io.e), D = load(io.D), rho = load(io.rho);
 
     const Eos start = mie_gruneisen(k, rho, e);
     scalar = scalar | start.bad;
     const V p_n = start.pressure;
 
-    // D = sym L, W = skew L, d = dev D
-    V Dm[9], Wm[9], d[9];
-    for (int c = 0; c < 3; ++c)
-      for (int r = 0; r < 3; ++r) {
-        Dm[r + 3 * c] = V(0.5) * (L[r + 3 * c] + L[c + 3 * r]);
-        Wm[r + 3 * c] = V(0.5) * (L[r + 3 * c] - L[c + 3 * r]);
-      }
-    const V trD = Dm[0] + Dm[4] + Dm[8];
-    for (int q = 0; q < 9; ++q) d[q] = Dm[q];
-    for (int q = 0; q < 9; q += 4) d[q] = Dm[q] - trD / V(3.0);
+    V Dm[9], Wm[9], d[9], trD;
+    M::split_gradient(L, Dm, Wm, d, trD);
     const V eps_dot = xsimd::sqrt(V(2.0 / 3.0) * contract(d, d));
     const V rho_new = rho * xsimd::exp(-trD * V(dt));
 
-    // R = exp(W dt) by the series of exponential_update (tensor.cpp); its sin/cos branch is scalar
-    const V omega2 = V(0.5) * contract(Wm, Wm) * V(dt * dt);
-    scalar = scalar | ~(omega2 < V(1e-3));
-    const V w2 = omega2;
-    const V c1 = V(1.0) - w2 * V(1.0 / 6.0) *
-                              (V(1.0) - w2 * V(1.0 / 20.0) * (V(1.0) - w2 * V(1.0 / 42.0) * (V(1.0) - w2 * V(1.0 / 72.0))));
-    const V c2 = V(0.5) * (V(1.0) - w2 * V(1.0 / 12.0) *
-                                        (V(1.0) - w2 * V(1.0 / 30.0) * (V(1.0) - w2 * V(1.0 / 56.0) * (V(1.0) - w2 * V(1.0 / 90.0)))));
-    V A[9], A2[9], R[9], Rs[9], s_trial[9];
-    for (int q = 0; q < 9; ++q) A[q] = Wm[q] * V(dt);
-    multiply(A, A, A2);
-    for (int q = 0; q < 9; ++q) R[q] = c1 * A[q] + c2 * A2[q];
-    for (int q = 0; q < 9; q += 4) R[q] = R[q] + V(1.0);
-    multiply(R, s, Rs);
-    V Rt[9];
-    for (int c = 0; c < 3; ++c)
-      for (int r = 0; r < 3; ++r) Rt[r + 3 * c] = R[c + 3 * r];
-    multiply(Rs, Rt, s_trial);
+    // s_trial = R s R^T + 2G d dt; rotations beyond the series of exp(W dt) go the scalar way
+    V s_trial[9];
+    scalar = scalar | M::rotate(Wm, dt, s, s_trial);
     for (int q = 0; q < 9; ++q) s_trial[q] = s_trial[q] + V(2.0 * k.G * dt) * d[q];
 
     // johnson_cook_flow_stress; melted points (T* = 1) go the scalar way
@@ -155,7 +115,7 @@ struct Lanes {
     const V theta_new = theta + V(k.chi) * plastic_work / (rho_new * V(k.c_hat));
     const Eos end = mie_gruneisen(k, rho_new, e_new);
     scalar = scalar | end.bad;
-    for (int q = 0; q < 9; ++q) scalar = scalar | ~xsimd::isfinite(s_new[q]);
+    scalar = scalar | M::any_not_finite(s_new);
     scalar = scalar | ~xsimd::isfinite(e_new) | ~xsimd::isfinite(p_new) | ~xsimd::isfinite(theta_new) |
              ~xsimd::isfinite(D_new) | ~xsimd::isfinite(rho_new);
 
