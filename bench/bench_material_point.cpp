@@ -9,6 +9,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <string>
 #include <vector>
 
 namespace {
@@ -94,12 +95,14 @@ void BM_JohnsonCookPlastic(benchmark::State &bs)
   bs.SetItemsProcessed(bs.iterations());
 }
 
-// The same Johnson-Cook plastic flow for 1024 points through the material's element interface:
-// point by point (update) and as one batch (advance, on the vector lanes of johnson_cook_lanes.h).
-// Each point has its own gradient, so that the lanes do not see one point 1024 times.
-void run_4340_points(benchmark::State &bs, bool batch)
+// 1 024 points of one material file through its element interface, point by point (update) and
+// as one batch (advance, on the vector lanes of vector_lanes.h where the model has them). Point k
+// follows L_k = shear(rate (1 + 1e-3 k)) - squeeze I, its own gradient, so that the lanes do not
+// see one point 1 024 times; `prepare` steps of prepare_dt bring it into the regime first.
+void run_points(benchmark::State &bs, const char *file, double rate, double squeeze, int prepare,
+                double prepare_dt, double dt, bool batch)
 {
-  const auto mat = crushable::load_element_material(CRUSHABLE_POTENTIALS "/steel_4340.crushable");
+  const auto mat = crushable::load_element_material(std::string(CRUSHABLE_POTENTIALS "/") + file);
   constexpr int kPoints = 1024;
   const int n = mat->state_size();
   std::vector<double> prepared(kPoints * n);
@@ -107,8 +110,8 @@ void run_4340_points(benchmark::State &bs, bool batch)
   std::vector<crushable::PointExtent> extent(kPoints);
   for (int k = 0; k < kPoints; ++k) {
     mat->init_state(&prepared[k * n], 294.0);
-    L[k] = shear(1000.0 * (1.0 + 1e-3 * k)) - 10.0 * Mat3::Identity();
-    for (int i = 0; i < 100; ++i) mat->update(&prepared[k * n], L[k], 1e-7, 0.0, extent[k]);    // past yield
+    L[k] = shear(rate * (1.0 + 1e-3 * k)) - squeeze * Mat3::Identity();
+    for (int i = 0; i < prepare; ++i) mat->update(&prepared[k * n], L[k], prepare_dt, 0.0, extent[k]);
   }
   std::vector<double> states = prepared;
   std::vector<double *> rows(kPoints);
@@ -124,14 +127,14 @@ void run_4340_points(benchmark::State &bs, bool batch)
   b.state = rows.data();
   b.L = L.data();
   b.extent = extent.data();
-  b.dt = 1e-9;
+  b.dt = dt;
   b.result = result.data();
   int k = 0;
   for (auto _ : bs) {
     if (batch) {
       mat->advance(b);
     } else {
-      for (int p = 0; p < kPoints; ++p) result[p] = mat->update(rows[p], L[p], b.dt, 0.0, extent[p]);
+      for (int p = 0; p < kPoints; ++p) result[p] = mat->update(rows[p], L[p], dt, 0.0, extent[p]);
     }
     benchmark::DoNotOptimize(result.data());
     if (++k == 100) {
@@ -142,13 +145,28 @@ void run_4340_points(benchmark::State &bs, bool batch)
   bs.SetItemsProcessed(bs.iterations() * kPoints);
   bs.SetLabel(batch ? crushable::vector_lanes_isa() : "scalar");
 }
-void BM_JohnsonCookPlasticPointByPoint(benchmark::State &bs) { run_4340_points(bs, false); }
-void BM_JohnsonCookPlasticBatch(benchmark::State &bs) { run_4340_points(bs, true); }
+// 4340 steel in plastic flow (past yield after 100 steps of 1e-7 s)
+void BM_JohnsonCookPlasticPointByPoint(benchmark::State &bs)
+{
+  run_points(bs, "steel_4340.crushable", 1000.0, 10.0, 100, 1e-7, 1e-9, false);
+}
+void BM_JohnsonCookPlasticBatch(benchmark::State &bs)
+{
+  run_points(bs, "steel_4340.crushable", 1000.0, 10.0, 100, 1e-7, 1e-9, true);
+}
+// HJC concrete crushing under confinement, with shear (past the crush pressure after 200 steps of 1e-6 s)
+void BM_HjcCrushingPointByPoint(benchmark::State &bs)
+{
+  run_points(bs, "SAC7_hjc.crushable", 100.0, 30.0, 200, 1e-6, 1e-8, false);
+}
+void BM_HjcCrushingBatch(benchmark::State &bs) { run_points(bs, "SAC7_hjc.crushable", 100.0, 30.0, 200, 1e-6, 1e-8, true); }
 
 }    // namespace
 
 BENCHMARK(BM_JohnsonCookPlasticPointByPoint);
 BENCHMARK(BM_JohnsonCookPlasticBatch);
+BENCHMARK(BM_HjcCrushingPointByPoint);
+BENCHMARK(BM_HjcCrushingBatch);
 BENCHMARK(BM_ConcreteElastic);
 BENCHMARK(BM_JohnsonCookPlastic);
 BENCHMARK(BM_ConcreteIntactPlastic);

@@ -23,7 +23,7 @@ include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag("-mavx2 -mfma" CRUSHABLE_COMPILER_HAS_AVX2)
 if(CRUSHABLE_COMPILER_HAS_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   file(GLOB CRUSHABLE_AVX2_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_avx2.cpp)
-  set_source_files_properties(${CRUSHABLE_AVX2_SOURCES} PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  set_source_files_properties(${CRUSHABLE_AVX2_SOURCES} PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=off")
   target_compile_definitions(crushable_core PRIVATE CRUSHABLE_LANES_AVX2)
 endif()
 

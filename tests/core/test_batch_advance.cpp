@@ -1,7 +1,7 @@
 // ElementMaterial::advance (a batch of points, the particles' update's entry point) against
 // update point by point, for every registered model along random histories: the same states and
 // results, to the bit for the models whose batch is the point-by-point loop, to round-off for
-// Johnson-Cook's, whose batch runs on vector lanes (test_johnson_cook_lanes.cpp).
+// Johnson-Cook's and HJC's, whose batches run on vector lanes (test_*_lanes.cpp).
 #include "core/element_material.h"
 #include "core/material_registry.h"
 
@@ -34,7 +34,7 @@ TEST(BatchAdvance, EqualsPointByPointUpdatesOnRandomHistories)
   };
   const Case cases[] = {{"SAC7_oriented_cracks_friction.crushable", true}, {"SAC7.crushable", true},
                         {"tungsten_alloy.crushable", false}, {"steel_4340.crushable", false},
-                        {"SAC7_hjc.crushable", true}};
+                        {"SAC7_hjc.crushable", false}};
   constexpr int kPoints = 11, kSteps = 300;
   const double dt = 2e-8;
   for (const auto &[f, exact] : cases) {

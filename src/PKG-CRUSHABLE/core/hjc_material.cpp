@@ -3,6 +3,7 @@
 #include "element_material.h"
 #include "parameter_file.h"
 
+#include "hjc_lanes.h"
 #include "hjc_model.h"
 #include "state_layout.h"
 
@@ -33,7 +34,7 @@ constexpr int kDeviator = kState.offset("deviatoric_stress"), kDensity = kState.
 
 class HjcMaterial : public ElementMaterial {
  public:
-  explicit HjcMaterial(const HjcParameters &p) : m_(p) {}
+  explicit HjcMaterial(const HjcParameters &p) : m_(p), lanes_(hjc_lane_constants(p)) {}
   std::string model() const override { return hjc_schema().model; }
   double reference_density() const override { return m_.rho_0; }
   int state_size() const override { return kState.size(); }
@@ -56,6 +57,60 @@ class HjcMaterial : public ElementMaterial {
       r.failure = !L.allFinite() ? kNonFiniteVelocityGradient
                                  : "the density, pressure, temperature or stress is no longer a finite number";
     return r;
+  }
+  int batch_width() const override { return kHjcLanePoints; }
+  // kHjcLanePoints points at a time through the vector lanes (hjc_lanes.h); a point whose step
+  // leaves the lanes' common path takes update
+  void advance(const PointBatch &b) const override
+  {
+    if (!(b.dt > 0.0) || !std::isfinite(b.dt)) return ElementMaterial::advance(b);
+    HjcLanes io;
+    int member[kHjcLanePoints];
+    for (int first = 0; first < b.size; first += kHjcLanePoints) {
+      const int n = std::min(kHjcLanePoints, b.size - first);
+      for (int k = 0; k < kHjcLanePoints; ++k) {    // the columns past n repeat the last point
+        member[k] = b.index[first + std::min(k, n - 1)];
+        const double *st = b.state[member[k]];
+        const double *L = b.L[member[k]].data();
+        for (int q = 0; q < 9; ++q) {
+          io.L[q][k] = L[q];
+          io.s[q][k] = st[kDeviator + q];
+        }
+        io.rho[k] = st[kDensity];
+        io.mu_max[k] = st[kMuMax];
+        io.mu_p[k] = st[kMuPlastic];
+        io.p[k] = st[kPressure];
+        io.D[k] = st[kDamage];
+        io.eps_p[k] = st[kPlasticStrain];
+        io.theta[k] = st[kTemperature];
+      }
+      hjc_lanes(lanes_, b.dt, io);
+      for (int k = 0; k < n; ++k) {
+        const int p = member[k];
+        double *st = b.state[p];
+        if (io.scalar[k] != 0.0) {
+          b.result[p] = update(st, b.L[p], b.dt, b.t, b.extent[p]);
+          continue;
+        }
+        for (int q = 0; q < 9; ++q) st[kDeviator + q] = io.s[q][k];
+        st[kDensity] = io.rho[k];
+        st[kMuMax] = io.mu_max[k];
+        st[kMuPlastic] = io.mu_p[k];
+        st[kPressure] = io.p[k];
+        st[kDamage] = io.D[k];
+        st[kPlasticStrain] = io.eps_p[k];
+        st[kTemperature] = io.theta[k];
+        st[kFailed] = io.D[k] >= 1.0 ? 1.0 : 0.0;
+        PointResult &r = b.result[p];
+        r = PointResult{};
+        r.sigma = stress(st);
+        r.sound_speed = io.sound_speed[k];
+        r.plastic_work = io.plastic_work[k];
+        r.compaction_work = io.compaction_work[k];
+        r.stored_energy = io.stored_energy[k];
+        r.equivalent_rate = io.equivalent_rate[k];
+      }
+    }
   }
   Mat3 stress(const double *state) const override
   {
@@ -86,6 +141,7 @@ class HjcMaterial : public ElementMaterial {
 
  private:
   HjcParameters m_;
+  HjcLaneConstants lanes_;
 };
 
 }    // namespace
