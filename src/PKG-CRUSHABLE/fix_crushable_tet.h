@@ -295,7 +295,8 @@ class FixCrushableTet : public Fix, public CrushableElements {
   // elements of a material with vector lanes, waiting for their batch (update_waiting)
   struct WaitingElements {
     const crushable::ElementMaterial *material = nullptr;
-    std::vector<ElementStep> steps;
+    std::vector<ElementStep> steps;    // the first `count` wait (the vector only grows)
+    int count = 0;
     std::vector<double *> state;
     std::vector<Eigen::Matrix3d> L;
     std::vector<crushable::PointExtent> extent;

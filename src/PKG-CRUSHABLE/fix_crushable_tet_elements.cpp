@@ -6,11 +6,11 @@
    response (the energies of the step, the bulk viscosity, the erosion strain) and its finish (the
    forces on its nodes, the stable time step, the carrier's position, the output).
 
-   A material whose batch runs on vector lanes (ElementMaterial::batch_width() > 1, the
-   Johnson-Cook metal) has its elements wait after their kinematics until batch_width of them have
-   come, and updates them together; other elements go through one at a time, which measured
-   fastest for them (doc/performance.md). Each body's elements still add their forces in carrier
-   order, so the waiting changes no sum.
+   A material whose batch runs on vector lanes (ElementMaterial::batch_width() > 1: the
+   Johnson-Cook metal, HJC concrete) has its elements take their kinematics into a batch until
+   batch_width of them have come, and updates them together; other elements go through one at a
+   time, which measured fastest for them (doc/performance.md). Each body's elements still add their
+   forces in carrier order, so the waiting changes no sum.
 ------------------------------------------------------------------------- */
 
 #include "fix_crushable_tet.h"
@@ -59,13 +59,23 @@ void FixCrushableTet::element_loop(bool advance)
   dt_stable_element = 0;
   eroded.clear();
   pending_forces.clear();
-  waiting.steps.clear();
+  waiting.count = 0;
   refresh_node_index();
-  ElementStep e;
+  ElementStep single;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (i + kPrefetchAhead < atom->nlocal) prefetch_nodes(node_index[i + kPrefetchAhead]);
-    if (!element_kinematics(i, pass, e)) continue;
+    if (!(atom->mask[i] & groupbit) || !(atom->mask[i] & elements_bit) || state[i][kMaterial] == 0.0) continue;
     const crushable::ElementMaterial &mat = *body_of(i).material;
+    // an element of a model with lanes takes its kinematics straight into its batch's next slot
+    const int width = advance ? mat.batch_width() : 1;
+    ElementStep *slot = &single;
+    if (width > 1) {
+      if (waiting.count > 0 && waiting.material != &mat) update_waiting(pass);
+      if (static_cast<int>(waiting.steps.size()) < width) waiting.steps.resize(width);
+      slot = &waiting.steps[waiting.count];
+    }
+    ElementStep &e = *slot;
+    if (!element_kinematics(i, pass, e)) continue;
     double *st = &state[i][kHeader];
     if (!advance) {
       e.sigma = mat.stress(st);
@@ -73,12 +83,9 @@ void FixCrushableTet::element_loop(bool advance)
       element_finish(pass, e);
       continue;
     }
-    const int width = mat.batch_width();
     if (width > 1) {
-      if (!waiting.steps.empty() && waiting.material != &mat) update_waiting(pass);
       waiting.material = &mat;
-      waiting.steps.push_back(e);
-      if (static_cast<int>(waiting.steps.size()) == width) update_waiting(pass);
+      if (++waiting.count == width) update_waiting(pass);
       continue;
     }
     e.sigma_old = mat.stress(st);
@@ -147,7 +154,7 @@ CRUSHABLE_STEP_INLINE bool FixCrushableTet::element_kinematics(int i, const Elem
 // response and finish in carrier order.
 void FixCrushableTet::update_waiting(const ElementPass &pass)
 {
-  const int n = static_cast<int>(waiting.steps.size());
+  const int n = waiting.count;
   if (n == 0) return;
   const crushable::ElementMaterial &mat = *waiting.material;
   waiting.state.resize(n);
@@ -176,7 +183,7 @@ void FixCrushableTet::update_waiting(const ElementPass &pass)
   mat.advance(b);
   for (int k = 0; k < n; ++k)
     if (element_response(pass, waiting.steps[k], waiting.result[k])) element_finish(pass, waiting.steps[k]);
-  waiting.steps.clear();
+  waiting.count = 0;
 }
 
 // What the update r of element e gives the step: its stress and wave speed, the bulk viscosity,

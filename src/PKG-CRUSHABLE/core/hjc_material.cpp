@@ -4,6 +4,7 @@
 #include "parameter_file.h"
 
 #include "hjc_lanes.h"
+#include "lane_batch.h"
 #include "hjc_model.h"
 #include "state_layout.h"
 
@@ -64,53 +65,40 @@ class HjcMaterial : public ElementMaterial {
   void advance(const PointBatch &b) const override
   {
     if (!(b.dt > 0.0) || !std::isfinite(b.dt)) return ElementMaterial::advance(b);
-    HjcLanes io;
-    int member[kHjcLanePoints];
-    for (int first = 0; first < b.size; first += kHjcLanePoints) {
-      const int n = std::min(kHjcLanePoints, b.size - first);
-      for (int k = 0; k < kHjcLanePoints; ++k) {    // the columns past n repeat the last point
-        member[k] = b.index[first + std::min(k, n - 1)];
-        const double *st = b.state[member[k]];
-        const double *L = b.L[member[k]].data();
-        for (int q = 0; q < 9; ++q) {
-          io.L[q][k] = L[q];
-          io.s[q][k] = st[kDeviator + q];
-        }
-        io.rho[k] = st[kDensity];
-        io.mu_max[k] = st[kMuMax];
-        io.mu_p[k] = st[kMuPlastic];
-        io.p[k] = st[kPressure];
-        io.D[k] = st[kDamage];
-        io.eps_p[k] = st[kPlasticStrain];
-        io.theta[k] = st[kTemperature];
+    auto load = [](HjcLanes &io, int k, const double *st, const Mat3 &L) {
+      for (int q = 0; q < 9; ++q) {
+        io.L[q][k] = L.data()[q];
+        io.s[q][k] = st[kDeviator + q];
       }
-      hjc_lanes(lanes_, b.dt, io);
-      for (int k = 0; k < n; ++k) {
-        const int p = member[k];
-        double *st = b.state[p];
-        if (io.scalar[k] != 0.0) {
-          b.result[p] = update(st, b.L[p], b.dt, b.t, b.extent[p]);
-          continue;
-        }
-        for (int q = 0; q < 9; ++q) st[kDeviator + q] = io.s[q][k];
-        st[kDensity] = io.rho[k];
-        st[kMuMax] = io.mu_max[k];
-        st[kMuPlastic] = io.mu_p[k];
-        st[kPressure] = io.p[k];
-        st[kDamage] = io.D[k];
-        st[kPlasticStrain] = io.eps_p[k];
-        st[kTemperature] = io.theta[k];
-        st[kFailed] = io.D[k] >= 1.0 ? 1.0 : 0.0;
-        PointResult &r = b.result[p];
-        r = PointResult{};
-        r.sigma = stress(st);
-        r.sound_speed = io.sound_speed[k];
-        r.plastic_work = io.plastic_work[k];
-        r.compaction_work = io.compaction_work[k];
-        r.stored_energy = io.stored_energy[k];
-        r.equivalent_rate = io.equivalent_rate[k];
-      }
-    }
+      io.rho[k] = st[kDensity];
+      io.mu_max[k] = st[kMuMax];
+      io.mu_p[k] = st[kMuPlastic];
+      io.p[k] = st[kPressure];
+      io.D[k] = st[kDamage];
+      io.eps_p[k] = st[kPlasticStrain];
+      io.theta[k] = st[kTemperature];
+    };
+    auto store = [this](const HjcLanes &io, int k, double *st, PointResult &r) {
+      for (int q = 0; q < 9; ++q) st[kDeviator + q] = io.s[q][k];
+      st[kDensity] = io.rho[k];
+      st[kMuMax] = io.mu_max[k];
+      st[kMuPlastic] = io.mu_p[k];
+      st[kPressure] = io.p[k];
+      st[kDamage] = io.D[k];
+      st[kPlasticStrain] = io.eps_p[k];
+      st[kTemperature] = io.theta[k];
+      st[kFailed] = io.D[k] >= 1.0 ? 1.0 : 0.0;
+      r = PointResult{};
+      r.sigma = stress(st);
+      r.sound_speed = io.sound_speed[k];
+      r.plastic_work = io.plastic_work[k];
+      r.compaction_work = io.compaction_work[k];
+      r.stored_energy = io.stored_energy[k];
+      r.equivalent_rate = io.equivalent_rate[k];
+    };
+    advance_on_lanes<kHjcLanePoints, HjcLanes>(
+        b, load, [&](HjcLanes &io) { hjc_lanes(lanes_, b.dt, io); }, [](const double *) { return false; },
+        store, [&](int p) { return update(b.state[p], b.L[p], b.dt, b.t, b.extent[p]); });
   }
   Mat3 stress(const double *state) const override
   {

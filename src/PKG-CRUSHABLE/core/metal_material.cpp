@@ -5,6 +5,7 @@
 
 #include "johnson_cook.h"
 #include "johnson_cook_lanes.h"
+#include "lane_batch.h"
 #include "state_layout.h"
 
 #include <algorithm>
@@ -76,47 +77,35 @@ class MetalMaterial : public ElementMaterial {
   void advance(const PointBatch &b) const override
   {
     if (!(b.dt > 0.0) || !std::isfinite(b.dt)) return ElementMaterial::advance(b);
-    JohnsonCookLanes io;
-    int member[kLanePoints];
-    for (int first = 0; first < b.size; first += kLanePoints) {
-      const int n = std::min(kLanePoints, b.size - first);
-      for (int k = 0; k < kLanePoints; ++k) {    // the columns past n repeat the last point
-        member[k] = b.index[first + std::min(k, n - 1)];
-        const double *st = b.state[member[k]];
-        const double *L = b.L[member[k]].data();
-        for (int q = 0; q < 9; ++q) {
-          io.L[q][k] = L[q];
-          io.s[q][k] = st[kDeviator + q];
-        }
-        io.eps_p[k] = st[kPlasticStrain];
-        io.theta[k] = st[kTemperature];
-        io.e[k] = st[kEnergy];
-        io.D[k] = st[kDamage];
-        io.rho[k] = st[kDensity];
+    auto load = [](JohnsonCookLanes &io, int k, const double *st, const Mat3 &L) {
+      for (int q = 0; q < 9; ++q) {
+        io.L[q][k] = L.data()[q];
+        io.s[q][k] = st[kDeviator + q];
       }
-      johnson_cook_lanes(lanes_, b.dt, io);
-      for (int k = 0; k < n; ++k) {
-        const int p = member[k];
-        double *st = b.state[p];
-        if (io.scalar[k] != 0.0 || st[kFailed] != 0.0) {
-          b.result[p] = update(st, b.L[p], b.dt, b.t, b.extent[p]);
-          continue;
-        }
-        for (int q = 0; q < 9; ++q) st[kDeviator + q] = io.s[q][k];
-        st[kPlasticStrain] = io.eps_p[k];
-        st[kTemperature] = io.theta[k];
-        st[kEnergy] = io.e[k];
-        st[kDamage] = io.D[k];
-        st[kDensity] = io.rho[k];
-        st[kPressure] = io.p[k];
-        PointResult &r = b.result[p];
-        r = PointResult{};
-        r.sigma = stress(st);
-        r.sound_speed = io.sound_speed[k];
-        r.plastic_work = io.plastic_work[k];
-        r.equivalent_rate = io.equivalent_rate[k];
-      }
-    }
+      io.eps_p[k] = st[kPlasticStrain];
+      io.theta[k] = st[kTemperature];
+      io.e[k] = st[kEnergy];
+      io.D[k] = st[kDamage];
+      io.rho[k] = st[kDensity];
+    };
+    auto store = [this](const JohnsonCookLanes &io, int k, double *st, PointResult &r) {
+      for (int q = 0; q < 9; ++q) st[kDeviator + q] = io.s[q][k];
+      st[kPlasticStrain] = io.eps_p[k];
+      st[kTemperature] = io.theta[k];
+      st[kEnergy] = io.e[k];
+      st[kDamage] = io.D[k];
+      st[kDensity] = io.rho[k];
+      st[kPressure] = io.p[k];
+      r = PointResult{};
+      r.sigma = stress(st);
+      r.sound_speed = io.sound_speed[k];
+      r.plastic_work = io.plastic_work[k];
+      r.equivalent_rate = io.equivalent_rate[k];
+    };
+    advance_on_lanes<kLanePoints, JohnsonCookLanes>(
+        b, load, [&](JohnsonCookLanes &io) { johnson_cook_lanes(lanes_, b.dt, io); },
+        [](const double *st) { return st[kFailed] != 0.0; }, store,
+        [&](int p) { return update(b.state[p], b.L[p], b.dt, b.t, b.extent[p]); });
   }
   // stress and scalars read the packed state without unpacking it: they are called for every
   // element every step (the old stress of the work, the per-atom output)
