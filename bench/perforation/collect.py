@@ -46,7 +46,7 @@ def row(path):
         r["spacing_mm"] = ""
         r["momentum"] = ""
         r["elements"] = int(first(r"crushable/read_mesh: \d+ nodes and (\d+) tetrahedra", text, "mesh line", path))
-        r["safety"] = float(first(r"dt/safety ([0-9][0-9.eE+-]*)\s*$", text, "dt/safety", path))
+        r["safety"] = float(first(r"dt/safety ([0-9][0-9.eE+-]*)(?:\s|$)", text, "dt/safety", path))
         r["balance"] = float(first(r"^conservation: .*energy balance error (\S+),", text, "energy balance", path))
     loops = re.findall(r"^Loop time of (\S+) on (\d+) procs for (\d+) steps", text, re.M)
     loop, ranks, steps = max(loops, key=lambda m: int(m[2]))    # the run, not the 'run 0's
