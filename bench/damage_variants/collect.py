@@ -25,12 +25,7 @@ def row(path):
 
 
 def main():
-    if len(sys.argv) < 2:
-        sys.exit(__doc__)
-    print(",".join(COLUMNS))
-    for path in sys.argv[1:]:
-        r = row(path)
-        print(",".join(str(r[c]) for c in COLUMNS))
+    perforation.print_rows(row, COLUMNS, __doc__)
 
 
 if __name__ == "__main__":

@@ -59,13 +59,19 @@ def row(path):
     return r
 
 
-def main():
+def print_rows(row_of, columns, usage):
+    """The CSV of the logs named on the command line: a header of columns, then row_of(log) for each
+    (bench/robustness and bench/damage_variants print their own columns with it)."""
     if len(sys.argv) < 2:
-        sys.exit(__doc__)
-    print(",".join(COLUMNS))
+        sys.exit(usage)
+    print(",".join(columns))
     for path in sys.argv[1:]:
-        r = row(path)
-        print(",".join(str(r[c]) for c in COLUMNS))
+        r = row_of(path)
+        print(",".join(str(r[c]) for c in columns))
+
+
+def main():
+    print_rows(row, COLUMNS, __doc__)
 
 
 if __name__ == "__main__":
