@@ -5,7 +5,8 @@
 # face's opening. The mean-stress cut-off is run only with isotropic cracks.
 # usage: bench/damage_variants/run.sh [build-dir] [base]   base: the concrete file the variants copy
 #   (default SAC7_oriented_cracks_friction.crushable, the examples' default; SAC7_crack_band.crushable
-#   for isotropic cracks, SAC7.crushable for damage paper). About 5 minutes on one core. Logs with a Table 3 line are reused.
+#   for isotropic cracks, SAC7.crushable for damage paper). About 5 minutes on one core. Logs with a
+#   Table 3 line are reused.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 . "$here/../common.sh"
