@@ -91,6 +91,9 @@ class CrushableElements {
   // surface_contact_energy(i)
   virtual double &node_contact_length(int i) = 0;
   virtual double &node_contact_offset(int i) = 0;
+  // particle i's offset (<= 0) against the bodies' surfaces: its contact with them begins at the
+  // depth -offset below its contact radius (a conversion that would press a surface into it sets it)
+  virtual double &particle_surface_offset(int i) = 0;
 
   // ---- the contact's bookings: time step, overlap, energy (every step, this rank's carriers) ----
   virtual void report_contact_time_step(double dt) = 0;

@@ -426,6 +426,7 @@ void FixCrushableTet::initialise_states()
     state[i][kReleaseRadius] = kNewParticle;
     state[i][kConversionStep] = -1.0;
     state[i][kSurfaceEnergy] = 0.0;
+    state[i][kSurfaceOffset] = 0.0;
     int j[4];
     if (!find_nodes(i, j)) continue;
     std::array<Vec3d, 4> X, V;

@@ -110,6 +110,7 @@ class FixCrushableTet : public Fix, public CrushableElements {
   double &surface_contact_energy(int i) override { return state[i][kSurfaceEnergy]; }
   double &node_contact_length(int i) override { return state[i][kAltitude0]; }
   double &node_contact_offset(int i) override { return state[i][kContactRadius]; }
+  double &particle_surface_offset(int i) override { return state[i][kSurfaceOffset]; }
   void report_contact_time_step(double dt) override { dt_contact = dt; }
   void report_contact_overlap(double ratio) override { contact_overlap = ratio; }
   void report_contact_energy(double e) override { contact_energy = e; }
@@ -136,6 +137,7 @@ class FixCrushableTet : public Fix, public CrushableElements {
     kReleaseRadius,    // that radius of a new particle while it was an element
     kConversionStep,
     kSurfaceEnergy,    // pair crushable/contact: a particle's contact energy on the bodies' surfaces
+    kSurfaceOffset,    // pair crushable/contact: a particle's offset (<= 0) against the bodies' surfaces
     kHeader
   };
 

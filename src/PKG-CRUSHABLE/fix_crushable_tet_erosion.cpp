@@ -93,6 +93,7 @@ void FixCrushableTet::convert_eroded()
     state[i][kContactRadius] = kNewParticle;
     state[i][kConversionStep] = static_cast<double>(update->ntimestep);
     state[i][kSurfaceEnergy] = 0.0;
+    state[i][kSurfaceOffset] = 0.0;
     for (int k = 0; k < 4; ++k) {
       const int tag_n = atom->iarray[faces_index][i][k];
       const int n = tag_n > 0 ? atom->map(tag_n) : -1;

@@ -382,10 +382,11 @@ void PairCrushableContact::set_contact_radii()
           continue;
         }
         // not towards a newly exposed element
-        if (sc.found) gap = std::min(gap, sc.fresh_element ? 0.0 : sc.s - radius[i]);
+        if (sc.found) gap = std::min(gap, sc.fresh_element ? 0.0 : sc.s - contact_reach(i));
       }
     }
     if (!new_i) r = gap > 0.0 ? std::min(atom->radius[i], radius[i] + 0.5 * gap) : radius[i];
+    if (particle_i && !new_i) relax_surface_offset(i, r);
     // a particle made with its centre inside a body (the pinballs of two bodies in a hard impact
     // interpenetrate, and an element there converts) starts at a negative contact radius, its
     // clearance, so that it touches that body only deeper than it is; down to minus its radius,
@@ -393,6 +394,23 @@ void PairCrushableContact::set_contact_radii()
     elements->contact_radius(i) = particle_i ? std::max(-atom->radius[i], r) : r;
   }
   elements->add_conversion_energy(released);
+  pvector[kReleasedEnergy] += released;
+}
+
+// Particle i's offset against the surfaces (hold_contact_energy) follows it back up to 0 as it
+// leaves them, at its new contact radius r: never past where a surface would press it, so the
+// energy does not change.
+void PairCrushableContact::relax_surface_offset(int i, double r)
+{
+  double &offset = elements->particle_surface_offset(i);
+  if (offset == 0.0) return;
+  double nearest = std::numeric_limits<double>::infinity();
+  if (surface_lists.list_of(i) >= 0)
+    for (int b = 0; b < nbodies; ++b) {
+      const SurfaceContact &sc = contacts[surface_lists.list_of(i) * nbodies + b];
+      if (sc.found && sc.s >= -atom->radius[i]) nearest = std::min(nearest, sc.s);
+    }
+  offset = std::min(0.0, std::max(offset, nearest - r));
 }
 
 // Hertz potential energy 8/15 E* sqrt(R*) delta^(5/2) of the pair at overlap delta (0 if apart).
@@ -416,7 +434,7 @@ double PairCrushableContact::surface_energy(int i, int b, double delta) const
 double PairCrushableContact::surface_energy_at(int i, int b, bool found, double s_) const
 {
   if (!found || s_ < -atom->radius[i]) return 0.0;
-  return surface_energy(i, b, radius[i] - s_);
+  return surface_energy(i, b, contact_reach(i) - s_);
 }
 
 // Force fi on carrier i: on a particle itself, on an element in quarters on its nodes.
@@ -565,9 +583,43 @@ void PairCrushableContact::conversions_done()
     find_surface_contacts(ii);
     // a node newly on the surface, or one that a newly exposed face holds, starts at its clearance
     if (is_node(i)) settle_node_offset(ii, false, true);
-    released += elements->surface_contact_energy(i) - surface_energy_of(ii);
+    const double before = elements->surface_contact_energy(i);
+    released += before - hold_contact_energy(ii, before);
   }
   elements->add_conversion_energy(released);
+  pvector[kReleasedEnergy] += released;
+}
+
+// A conversion never makes contact energy: a particle or node that the changed surface would press
+// deeper than the forces found it (a face freed beside it, a nearest face that switched from one
+// side of a fold to the other) gets the offset at which it holds the energy it held, the largest
+// offset not above it (the energy falls with the offset). Otherwise the penalty would start at an
+// overlap of up to the particle's radius, an impulse that no time step taken before it resolves.
+// Returns the energy at the offset kept.
+double PairCrushableContact::hold_contact_energy(int ii, double before)
+{
+  const int i = surface_lists.atom(ii);
+  const bool node = is_node(i);
+  double &offset = node ? elements->node_contact_offset(i) : elements->particle_surface_offset(i);
+  const double after = surface_energy_of(ii);
+  // (an unchanged contact found again may differ by round-off)
+  if (!(after > before * (1.0 + 1e-9))) return after;
+  pvector[kHeldContacts] += 1.0;
+  pvector[kHeldEnergy] += after - before;
+  // where no contact presses: every face found at or beyond the offset's reach
+  const double depth = node ? elements->node_contact_length(i) : atom->radius[i];
+  const double reach = node ? 0.0 : radius[i];
+  double lo = offset, hi = offset;
+  for (int b = 0; b < nbodies; ++b) {
+    const SurfaceContact &sc = contacts[ii * nbodies + b];
+    if (sc.found && sc.s >= -depth) lo = std::min(lo, sc.s - reach);
+  }
+  for (int k = 0; k < 64 && hi - lo > 1e-12 * depth; ++k) {
+    offset = 0.5 * (lo + hi);
+    (surface_energy_of(ii) > before ? hi : lo) = offset;
+  }
+  offset = lo;
+  return surface_energy_of(ii);
 }
 
 // Speed of atom i along the normal of its contact sc, relative to the nearest point of the face
@@ -600,10 +652,10 @@ void PairCrushableContact::particle_on_surfaces(int ii, double *fi, double &dt_m
     const double s_ = sc.s;
     const Eigen::Vector3d &n = sc.n;
     const double *w = sc.w;
-    const double delta = radius[i] - s_;
+    const double delta = contact_reach(i) - s_;
     // a pair closing fast must not overlap deeply within one step: the step lets the centre
     // approach the surface by at most a quarter of the particle's radius
-    if (s_ - radius[i] < skin) {
+    if (-delta < skin) {
       const double approach = normal_speed(i, sc);
       if (approach < 0.0) dt_min = std::min(dt_min, 0.25 * atom->radius[i] / -approach);
     }

@@ -63,8 +63,10 @@ class PairCrushableContact : public Pair, public CrushableConversionListener {
   std::vector<char> is_query, is_target;
   std::vector<int> surface_group;               // nodes and surface elements: their bodies (-1: particles)
   // pvector (compute pair crushable/contact), cumulative on this rank: seconds in compute(),
-  // pinball pairs examined, particle - element face tests
-  enum Counter { kSeconds, kPinballPairs, kFaceTests, kCounters };
+  // pinball pairs examined, particle - element face tests, the contact energy the conversions
+  // released (J), contacts a conversion would have pressed deeper (hold_contact_energy) and the
+  // energy that would have made (J)
+  enum Counter { kSeconds, kPinballPairs, kFaceTests, kReleasedEnergy, kHeldContacts, kHeldEnergy, kCounters };
 
 
   void allocate();
@@ -85,6 +87,10 @@ class PairCrushableContact : public Pair, public CrushableConversionListener {
   double query_reach(int i) const;
   double node_energy_at(int i, int b, bool found, double s) const;
   void settle_node_offset(int ii, bool relax, bool only_fresh_elements);
+  double hold_contact_energy(int ii, double before);
+  void relax_surface_offset(int i, double r);
+  // where particle i's contact with the surfaces begins: its contact radius plus its offset
+  double contact_reach(int i) const { return radius[i] + elements->particle_surface_offset(i); }
   void node_on_surfaces(int ii, double &dt_min, double &overlap, double &potential);
   // an element's nodes, their positions, its free faces
   struct ElementGeometry {

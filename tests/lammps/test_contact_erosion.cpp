@@ -202,6 +202,66 @@ TEST_F(ContactErosion, RestartWithParticlesEndsWhereTheStraightRunEnds)
   EXPECT_NEAR(restarted, straight, 1e-9 * std::fabs(straight));
 }
 
+// A restart file written on every rank is read on one, and one written on one rank is read on every
+// rank (on 1 rank both are the same as above): the run ends where the straight run on the writing
+// ranks ends, as the corner run on 1 and 2 ranks does (SameParticlesOnOneAndAllRanks)
+TEST_F(ContactErosion, RestartOnAnotherRankCountEndsWhereTheStraightRunEnds)
+{
+  delete lmp;
+  lmp = nullptr;
+  int me = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  auto probe = [](LAMMPS_NS::LAMMPS *l) {
+    l->input->one("variable n equal f_tet[10]");
+    l->input->one("variable z equal xcm(crushable_particles,z)");
+    l->input->one("variable vz equal vcm(crushable_particles,z)");
+    l->input->one("variable work equal f_tet[1]");
+    return std::vector<double>{l->input->variable->compute_equal("v_n"), l->input->variable->compute_equal("v_z"),
+                               l->input->variable->compute_equal("v_vz"), l->input->variable->compute_equal("v_work")};
+  };
+  // the straight run on comm, its restart file written half-way
+  auto straight = [&](MPI_Comm comm, const std::string &file) {
+    auto *l = new_crushable_lammps(comm);
+    for (const auto &line : corner_run()) l->input->one(line);
+    l->input->one("run 200 post no");
+    l->input->one("write_restart " + file);
+    l->input->one("run 200 post no");
+    auto r = probe(l);
+    delete l;
+    return r;
+  };
+  auto restarted = [&](MPI_Comm comm, const std::string &file) {
+    auto *l = new_crushable_lammps(comm);
+    for (const std::string &line :
+         std::vector<std::string>{"read_restart " + file, "comm_modify vel yes cutoff 0.012",
+                                  "fix tet crushable_elements crushable/tet material block " + kSteel,
+                                  "fix nve crushable_nodes nve", "fix pnve crushable_particles nve", "run 200 post no"})
+      l->input->one(line);
+    auto r = probe(l);
+    delete l;
+    return r;
+  };
+  const std::string all_file = "erosion_all_np" + std::to_string(nprocs()) + ".restart";
+  const std::string one_file = "erosion_one_np" + std::to_string(nprocs()) + ".restart";
+  const auto written_on_all = straight(MPI_COMM_WORLD, all_file);
+  std::vector<double> read_on_one(4, 0.0), written_on_one(4, 0.0);
+  if (me == 0) {
+    read_on_one = restarted(MPI_COMM_SELF, all_file);
+    written_on_one = straight(MPI_COMM_SELF, one_file);
+  }
+  MPI_Bcast(read_on_one.data(), 4, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  MPI_Bcast(written_on_one.data(), 4, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  MPI_Barrier(MPI_COMM_WORLD);
+  const auto read_on_all = restarted(MPI_COMM_WORLD, one_file);
+  ASSERT_GT(written_on_all[0], 0.0) << "no particle";
+  for (const auto &[got, want] : {std::pair{read_on_one, written_on_all}, std::pair{read_on_all, written_on_one}}) {
+    EXPECT_EQ(got[0], want[0]);    // particles
+    EXPECT_NEAR(got[1], want[1], 1e-9);    // their centre of mass (m)
+    EXPECT_NEAR(got[2], want[2], 1e-9 * 2000.0);    // their velocity (m/s), the impact's 2 km/s as scale
+    EXPECT_NEAR(got[3], want[3], 1e-9 * std::fabs(want[3]));    // internal work (J)
+  }
+}
+
 TEST_F(ContactErosion, ElasticSphereOnPlateFollowsHertz)
 {
   // steel sphere R = 5 mm at 5 m/s on a 8 mm steel plate. Hertz: t_c = 2.868 (m*^2 / (R E*^2 v))^(1/5).
@@ -283,16 +343,32 @@ void ContactErosion::perforate_thin_plate(const std::string &bodies)
   // the pairs' counters (pvector): seconds, pinball pairs and face tests; seconds and SPH pairs
   command("compute contact all pair crushable/contact");
   command("compute sph all pair crushable/sph");
-  command("thermo_style custom step c_e[4] c_contact[1] c_contact[2] c_contact[3] c_sph[1] c_sph[2]");
+  command("thermo_style custom step c_e[4] c_contact[1] c_contact[2] c_contact[3] c_contact[4] c_contact[5] c_contact[6] c_sph[1] c_sph[2]");
   for (const auto &l : kTotals) command(l);
   command("run 0 post no");
   EXPECT_EQ(equal_variable("c_sph[2]"), 0.0) << "SPH pairs before the first particle";
   const double m0 = equal_variable("v_mtot"), px0 = equal_variable("v_px");
+  // the contact energy the conversions released, every step: a conversion never makes contact
+  // energy (a particle that a changed surface would press deeper holds the energy it held), so it
+  // never falls (no conversion here would have made more than round-off: c_contact[6])
+  command("fix released all vector 1 c_contact[4]");
   double overlap = 0.0;    // the contact's largest overlap, sampled every 20 steps
   for (int chunk = 0; chunk < 30; ++chunk) {
     command("run 20 post no");
     overlap = std::max(overlap, equal_variable("f_tet[11]"));
   }
+  const int recorded = lmp->modify->get_fix_by_id("released")->size_vector;
+  EXPECT_GE(recorded, 600);
+  double fall = 0.0, previous = 0.0;
+  for (int k = 1; k <= recorded; ++k) {
+    const double released = equal_variable("f_released[" + std::to_string(k) + "]");
+    fall = std::max(fall, previous - released);
+    previous = released;
+  }
+  EXPECT_LE(fall, 1e-12 * previous) << "a step's conversions made contact energy";
+  std::printf("[ perforate] %.4f J of contact energy released by the conversions (largest fall in a step %.3g J); "
+              "%g contacts held at their energy, which would have made %.3g J\n",
+              previous, fall, equal_variable("c_contact[5]"), equal_variable("c_contact[6]"));
   const double vx = equal_variable("vcm(ball,x)");
   EXPECT_TRUE(std::isfinite(vx));
   EXPECT_LT(vx, 1000.0);
