@@ -18,15 +18,8 @@ bench_setup timestep "${1:-}"
 examples="$here/../../examples/perforation"
 cp "$here/../../potentials/"*.crushable .
 
-# seconds of LAMMPS's own PERI example, run in its own directory of the source tree
-lammps_source=$("$here/../../scripts/fetch_lammps.sh" | tail -1)
-time_yardstick() {
-  local t0 t1
-  t0=$(date +%s.%N)
-  (cd "$lammps_source/examples/peri" && OMP_NUM_THREADS=1 "$build/bin/lmp" -in in.peri.pmb -log none -screen none)
-  t1=$(date +%s.%N)
-  "$python" -c "print(f'{$t1 - $t0:.1f}')"
-}
+# seconds of LAMMPS's own PERI example (bench/common.sh)
+time_yardstick() { yardstick | cut -d' ' -f1; }
 
 echo "[bench] yardstick before: $(time_yardstick) s"
 rows=()
