@@ -25,7 +25,8 @@
    clearance to every sphere and surface it may touch, of its own body and of the others (no
    overlap, hence no impulse), and each radius grows each step by at most half of its smallest gap,
    up to r: growing never makes an overlap. The contact energy a converted element held, and what a
-   newly exposed one makes, are counted by the fix with the conversions. A pinball's force goes in
+   changed surface releases, are counted by the fix with the conversions; a changed surface never
+   makes contact energy (hold_contact_energy). A pinball's force goes in
    equal quarters to its element's four nodes (its centroid is their mean). Pinball pairs: each
    rank computes the force on its own carriers only, from a full neighbour list; the other side
    computes the exact negative from the same (communicated) positions and radii. Particle - body:
@@ -553,12 +554,21 @@ void PairCrushableContact::conversions_done()
   // what the conversions changed, on the ghosts too (the fix has sent their flags): particles that
   // were elements at the forces, elements that were not on the surface (their extents, for the lists)
   fresh.assign(nall, 0);
+  freed.assign(nall, 0);
   for (int i = 0; i < nall; ++i) {
     const int now = atom->mask[i], then = mask_at_forces[i];
     const bool converted = (now & particles_bit) && !(then & particles_bit);
     const bool exposed = (now & elements_bit) && (now & surface_bit) && !(then & surface_bit);
     fresh[i] = converted || exposed;
     if (exposed) extent[i] = element_extent(i);
+    // its face neighbours have a face freed (those already on the surface are not fresh, and a
+    // particle may list one of them without listing the converted element)
+    if (converted)
+      for (int k = 0; k < 4; ++k) {
+        const int tag = atom->iarray[faces_index][i][k];
+        const int n = tag > 0 ? atom->map(tag) : -1;
+        if (n >= 0) freed[domain->closest_image(i, n)] = 1;
+      }
   }
   mark_surface_nodes();
   update_surface_lists();
@@ -578,7 +588,7 @@ void PairCrushableContact::conversions_done()
     if (fresh[i] || (is_node(i) && !surface_node[i])) continue;
     const int *jlist = surface_lists.neighbours(ii);
     bool changed = fresh_node[i];
-    for (int jj = 0; jj < surface_lists.count(ii) && !changed; ++jj) changed = fresh[jlist[jj]];
+    for (int jj = 0; jj < surface_lists.count(ii) && !changed; ++jj) changed = fresh[jlist[jj]] || freed[jlist[jj]];
     if (!changed) continue;
     find_surface_contacts(ii);
     // a node newly on the surface, or one that a newly exposed face holds, starts at its clearance
@@ -948,7 +958,7 @@ double PairCrushableContact::memory_usage()
 {
   return static_cast<double>(radius.capacity() + extent.capacity() + list_reach.capacity() + surface_reach.capacity()) *
              sizeof(double) + static_cast<double>(list_body.capacity() * sizeof(int)) +
-         static_cast<double>(fresh.capacity() + is_query.capacity() + is_target.capacity()) +
+         static_cast<double>(fresh.capacity() + freed.capacity() + is_query.capacity() + is_target.capacity()) +
          static_cast<double>(geometry_slot.capacity() * sizeof(int) + geometry.capacity() * sizeof(ElementGeometry) +
                              contacts.capacity() * sizeof(SurfaceContact)) +
          lists.memory_usage() + surface_lists.memory_usage();

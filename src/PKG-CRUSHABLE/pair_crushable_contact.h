@@ -52,6 +52,7 @@ class PairCrushableContact : public Pair, public CrushableConversionListener {
   std::vector<double> radius;      // contact radius of every local+ghost carrier, this step
   std::vector<double> extent;      // surface elements: farthest node from the centroid (m)
   std::vector<char> fresh;         // a new particle or newly exposed element, this step
+  std::vector<char> freed;         // an element with a face freed by this step's conversions
   int nodes_index, faces_index;    // custom arrays i2_crushable_nodes, i2_crushable_faces
   int elements_bit, particles_bit, surface_bit;
   int missing_node;                // tag of a node add_force did not find (0: none)
