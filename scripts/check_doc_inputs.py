@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Keeps the docs' inputs real: every file under examples/, bench/, potentials/ or scripts/ that a
 page of doc/ or README.md names exists, and every example input it names (examples/DIR/in.NAME)
-is run by a ctest (a crushable_example() or add_test() line of tests/CMakeLists.txt).
+is run by a ctest (a crushable_example() or add_test() line of tests/CMakeLists.txt); and no
+single-quoted string of an input under examples/ or bench/ holds an apostrophe (LAMMPS ends the
+string there and stops with "Unmatched single quote", in a branch that only some meshes reach).
 
     check_doc_inputs.py REPOSITORY
 
@@ -21,6 +23,21 @@ def pages(repo):
     for p in sorted((repo / "doc").glob("*")):
         if p.suffix in (".md", ".rst"):
             yield p
+
+
+def apostrophes_in_strings(repo):
+    """Each 'string '...'' argument of the inputs, up to its closing quote ('" inside an if branch)."""
+    failures = []
+    for path in sorted(list(repo.glob("examples/*/in.*")) + list(repo.glob("bench/*/in.*"))):
+        for number, line in enumerate(path.read_text().splitlines(), 1):
+            for m in re.finditer(r"string '", line):
+                rest = line[m.end():]
+                end = rest.find("'\"")
+                inner = rest[:end] if end >= 0 else rest[:rest.rfind("'")]
+                if "'" in inner:
+                    failures.append(f"{path.relative_to(repo)}:{number}: an apostrophe inside a single-quoted "
+                                    f"string ends it early: ...{inner[max(0, inner.index(chr(39)) - 20):][:40]}...")
+    return failures
 
 
 def main():
@@ -46,6 +63,7 @@ def main():
                 m = re.match(r"examples/(\S+/in\.[\w.]+)$", path)
                 if m and m.group(1) not in run_by_ctest:
                     failures.append(f"{where}: {path} is not run by any ctest (tests/CMakeLists.txt)")
+    failures += apostrophes_in_strings(repo)
     for f in failures:
         print(f)
     print(f"check_doc_inputs: {checked} paths checked, {len(failures)} failing")

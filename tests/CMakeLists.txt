@@ -171,16 +171,16 @@ function(perforation_reference_row name tag concrete regex)
     FAIL_REGULAR_EXPRESSION "CHECK FAILED|ERROR")
 endfunction()
 perforation_reference_row(example_perforation_reference_row reference ""
-  "Table 3: V_R 632\\.9 m/s \\| hole 23\\.4 mm \\| crater 58\\.1 mm \\| M_L 0\\.1714 kg \\| M 0\\.0457 kg.*result V_R: 632\\.9 m/s \\| experiment 854 \\| -25\\.9% \\| as known for the small mesh with.*\\[damage crack_band, cracks oriented, friction closed_cracks \\(632\\.9\\)\\].*result M_L: 0\\.1714 kg .* as known for the small mesh with.*\\[damage crack_band, cracks oriented, friction closed_cracks \\(0\\.171\\)\\]")
+  "Table 3: V_R 633\\.2 m/s \\| hole 22\\.8 mm \\| crater 56\\.5 mm \\| M_L 0\\.1720 kg \\| M 0\\.0455 kg.*result V_R: 633\\.2 m/s \\| experiment 854 \\| -25\\.9% \\| as known for the small mesh with.*\\[damage crack_band, cracks oriented, friction closed_cracks \\(633\\.2\\)\\].*result M_L: 0\\.172 kg .* as known for the small mesh with.*\\[damage crack_band, cracks oriented, friction closed_cracks \\(0\\.172\\)\\]")
 perforation_reference_row(example_perforation_oriented_reference_row reference_oriented "SAC7_oriented_cracks.crushable"
-  "Table 3: V_R 631\\.4 m/s \\| hole 23\\.0 mm \\| crater 57\\.4 mm \\| M_L 0\\.1761 kg \\| M 0\\.0461 kg.*result V_R: 631\\.4 m/s \\| experiment 854 \\| -26\\.1% \\| as known for the small mesh with.*\\[damage crack_band, cracks oriented \\(631\\.4\\)\\].*result M_L: 0\\.1761 kg .* as known for the small mesh with.*\\[damage crack_band, cracks oriented \\(0\\.176\\)\\]")
+  "Table 3: V_R 632\\.4 m/s \\| hole 23\\.7 mm \\| crater 57\\.6 mm \\| M_L 0\\.1748 kg \\| M 0\\.0463 kg.*result V_R: 632\\.4 m/s \\| experiment 854 \\| -26\\.0% \\| as known for the small mesh with.*\\[damage crack_band, cracks oriented \\(632\\.4\\)\\].*result M_L: 0\\.1748 kg .* as known for the small mesh with.*\\[damage crack_band, cracks oriented \\(0\\.175\\)\\]")
 perforation_reference_row(example_perforation_isotropic_reference_row reference_isotropic "SAC7_crack_band.crushable"
-  "Table 3: V_R 636\\.7 m/s \\| hole 29\\.5 mm \\| crater 89\\.6 mm \\| M_L 0\\.4254 kg \\| M 0\\.0527 kg.*result V_R: 636\\.7 m/s \\| experiment 854 \\| -25\\.4% \\| as known for the small mesh with \\[damage crack_band \\(636\\.7\\)\\].*result M_L: 0\\.4254 kg .* as known for the small mesh with \\[damage crack_band \\(0\\.425\\)\\]")
+  "Table 3: V_R 637\\.2 m/s \\| hole 29\\.5 mm \\| crater 90\\.2 mm \\| M_L 0\\.4265 kg \\| M 0\\.0523 kg.*result V_R: 637\\.2 m/s \\| experiment 854 \\| -25\\.4% \\| as known for the small mesh with \\[damage crack_band \\(637\\.2\\)\\].*result M_L: 0\\.4265 kg .* as known for the small mesh with \\[damage crack_band \\(0\\.427\\)\\]")
 perforation_reference_row(example_perforation_paper_reference_row reference_paper "SAC7.crushable"
-  "Table 3: V_R 625\\.9 m/s \\| hole 27\\.2 mm \\| crater 110\\.9 mm \\| M_L 0\\.6369 kg \\| M 0\\.0411 kg.*result V_R: 625\\.9 m/s \\| experiment 854 \\| -26\\.7% \\| as known for the small mesh with \\[damage paper \\(625\\.9\\)\\].*result M_L: 0\\.6369 kg .* as known for the small mesh with \\[damage paper \\(0\\.637\\)\\]")
+  "Table 3: V_R 625\\.9 m/s \\| hole 27\\.0 mm \\| crater 112\\.1 mm \\| M_L 0\\.6375 kg \\| M 0\\.0410 kg.*result V_R: 625\\.9 m/s \\| experiment 854 \\| -26\\.7% \\| as known for the small mesh with \\[damage paper \\(625\\.9\\)\\].*result M_L: 0\\.6375 kg .* as known for the small mesh with \\[damage paper \\(0\\.637\\)\\]")
 # the Holmquist-Johnson-Cook model (doc/hjc_concrete.md) on the same scene
 perforation_reference_row(example_perforation_hjc_reference_row reference_hjc "SAC7_hjc.crushable"
-  "Table 3: V_R 604\\.2 m/s \\| hole 25\\.0 mm \\| crater 88\\.7 mm \\| M_L 0\\.4906 kg \\| M 0\\.0377 kg.*result V_R: 604\\.2 m/s \\| experiment 854 \\| -29\\.2% \\| as known for the small mesh with \\[model hjc_concrete \\(604\\.2\\)\\].*result M_L: 0\\.4906 kg .* as known for the small mesh with \\[model hjc_concrete \\(0\\.491\\)\\]")
+  "Table 3: V_R 604\\.1 m/s \\| hole 24\\.9 mm \\| crater 88\\.2 mm \\| M_L 0\\.4906 kg \\| M 0\\.0376 kg.*result V_R: 604\\.1 m/s \\| experiment 854 \\| -29\\.3% \\| as known for the small mesh with \\[model hjc_concrete \\(604\\.1\\)\\].*result M_L: 0\\.4906 kg .* as known for the small mesh with \\[model hjc_concrete \\(0\\.491\\)\\]")
 # and the impact crushing with it to 1 ms on one rank: it runs, conserves mass and momentum, and the
 # energy balance holds within 1% (in.crushing's checks)
 add_test(NAME example_crushing_hjc
@@ -213,6 +213,23 @@ add_test(NAME example_taylor_bar_343_mpi2
          WORKING_DIRECTORY ${TEST_BINARY_DATA})
 set_tests_properties(example_taylor_bar_343_mpi2 PROPERTIES
   FIXTURES_REQUIRED mesh_taylor_bar_343
+  ENVIRONMENT "OMP_NUM_THREADS=1"
+  PASS_REGULAR_EXPRESSION "taylor: elements converted to particles \\(failed, flattened\\) [1-9][0-9]*, .*energy balance error"
+  FAIL_REGULAR_EXPRESSION "ERROR|ENERGY CHECK FAILED")
+# Johnson and Cook's second test, 282 m/s on a 12.7 mm cylinder, with the particles in contact with the
+# cylinder: its foot's rim folds onto itself, and a particle between the sheets sees its nearest face
+# jump across the fold; held at its energy (pair crushable/contact), the balance ends at 1.3e-3,
+# without the hold at 0.19 (doc/taylor_bar.md). One rank; Lf and Df are reported, not checked.
+add_test(NAME gmsh_taylor_bar_282 COMMAND ${GMSH_PROGRAM} -3 ${EXAMPLES}/taylor_bar/taylor_bar.geo -setnumber L0 0.0127
+         -o ${TEST_BINARY_DATA}/taylor_bar_282.msh -v 2)
+set_tests_properties(gmsh_taylor_bar_282 PROPERTIES FIXTURES_SETUP mesh_taylor_bar_282)
+add_test(NAME example_taylor_bar_282_contact_serial
+         COMMAND ${CMAKE_BINARY_DIR}/bin/lmp -in ${EXAMPLES}/taylor_bar/in.taylor_bar -var mesh taylor_bar_282.msh
+                 -var v0 282 -var L0 0.0127 -var Lf_exp 10.71 -var Df_exp 10.40 -var Wf_exp 8.70 -var contact yes
+                 -var energy_bound 2.0e-3 -log none -echo none
+         WORKING_DIRECTORY ${TEST_BINARY_DATA})
+set_tests_properties(example_taylor_bar_282_contact_serial PROPERTIES
+  FIXTURES_REQUIRED mesh_taylor_bar_282
   ENVIRONMENT "OMP_NUM_THREADS=1"
   PASS_REGULAR_EXPRESSION "taylor: elements converted to particles \\(failed, flattened\\) [1-9][0-9]*, .*energy balance error"
   FAIL_REGULAR_EXPRESSION "ERROR|ENERGY CHECK FAILED")

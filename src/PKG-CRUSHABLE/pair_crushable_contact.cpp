@@ -45,6 +45,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix.h"
+#include "fix_store_atom.h"
 #include "force.h"
 #include "group.h"
 #include "memory.h"
@@ -77,6 +78,7 @@ PairCrushableContact::~PairCrushableContact()
 {
   // the fix may be gone already (unfix); find it by its ID
   if (auto *fix = dynamic_cast<CrushableElements *>(modify->get_fix_by_id(fix_id))) fix->stop_listening(this);
+  if (last_distances && modify->get_fix_by_id(distances_id)) modify->delete_fix(distances_id);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -160,6 +162,13 @@ void PairCrushableContact::init_style()
       rmine = std::max(rmine, CrushableMesh::pinball_radius(elements->reference_volume(i)));
   nbodies = std::max(1, elements->body_count());
   MPI_Allreduce(&rmine, &rmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  // the particles' last signed distances (hold_surface_jumps), in LAMMPS's internal per-atom store
+  // so that they migrate with the particles; not in restart files: a run's set-up records them
+  distances_id = "crushable_contact_distances";
+  last_distances = dynamic_cast<FixStoreAtom *>(modify->get_fix_by_id(distances_id));
+  if (!last_distances)
+    last_distances = dynamic_cast<FixStoreAtom *>(
+        modify->add_fix(fmt::format("{} all STORE/ATOM {} 0 0 0", distances_id, nbodies + 1)));
   // no list from LAMMPS: the pair searches its pinballs alone (a pair within r_i + r_j + skin)
   lists.invalidate();
   surface_lists.invalidate();
@@ -595,6 +604,7 @@ void PairCrushableContact::conversions_done()
     if (is_node(i)) settle_node_offset(ii, false, true);
     const double before = elements->surface_contact_energy(i);
     released += before - hold_contact_energy(ii, before);
+    record_surface_distances(ii);    // the changed surface's distances: no jump next step
   }
   elements->add_conversion_energy(released);
   pvector[kReleasedEnergy] += released;
@@ -632,17 +642,89 @@ double PairCrushableContact::hold_contact_energy(int ii, double before)
   return surface_energy_of(ii);
 }
 
-// Speed of atom i along the normal of its contact sc, relative to the nearest point of the face
-// (its nodes' velocities by that point's weights); negative when closing.
-double PairCrushableContact::normal_speed(int i, const SurfaceContact &sc) const
+// A particle's signed distance to a body's surface changes over a step by at most their relative
+// motion, |v_i - v_q| dt. Where the nearest face switches to another sheet of a fold or a crack
+// (the particle outside one sheet and inside the other at nearly the same distance) it jumps from
+// +d to -d instead, and the penalty with it, to the energy of an overlap of up to the particle's
+// radius that no motion did work for (or back). So where a distance moved by more than twice the
+// relative motion, plus a tenth of the particle's radius (below which such a jump's energy is
+// small), the particle keeps the energy it held at the last forces: a rise is held by its offset
+// (hold_contact_energy), as at a conversion; a fall is booked as released, with the conversions'
+// (value 10 of compute crushable/energy). A particle crossing a surface moves its distance
+// continuously and is not touched; but one that crosses the depth -r, below which a surface has no
+// energy (surface_energy_at: a particle so deep has tunnelled in), is treated as a jump: coming up
+// through it would start at an overlap of r_c + r. At a run's set-up the distances are only recorded.
+void PairCrushableContact::hold_surface_jumps(bool check)
+{
+  double **last = last_distances->astore;
+  const double recorded_then = static_cast<double>(update->ntimestep);    // 1 + the last step (0: none)
+  double released = 0.0;
+  for (int ii = 0; ii < surface_lists.inum(); ++ii) {
+    const int i = surface_lists.atom(ii);
+    if (!(atom->mask[i] & particles_bit)) continue;
+    bool jumped = false;
+    if (check && !fresh[i] && last[i][0] == recorded_then)
+      for (int b = 0; b < nbodies && !jumped; ++b) {
+        const SurfaceContact &sc = contacts[ii * nbodies + b];
+        const double s_before = last[i][1 + b];
+        if (!sc.found || !std::isfinite(s_before)) continue;
+        // (crossing the depth -r where the surface's energy begins is a jump of the energy too)
+        const double cut = -atom->radius[i];
+        jumped = (s_before < cut) != (sc.s < cut) ||
+            std::fabs(sc.s - s_before) > 2.0 * relative_speed(i, sc) * update->dt + 0.1 * atom->radius[i];
+      }
+    if (jumped) {
+      const double before = elements->surface_contact_energy(i), unheld = surface_energy_of(ii);
+      if (unheld > before * (1.0 + 1e-9) || unheld < before * (1.0 - 1e-9)) pvector[kSurfaceJumps] += 1.0;
+      const double after = hold_contact_energy(ii, before);
+      if (after < before) released += before - after;
+    }
+    record_surface_distances(ii);
+  }
+  elements->add_conversion_energy(released);
+  pvector[kJumpReleasedEnergy] += released;
+}
+
+// Particle ii's step (as 1 + the step) and signed distances to the bodies' surfaces, this step.
+void PairCrushableContact::record_surface_distances(int ii)
+{
+  const int i = surface_lists.atom(ii);
+  if (!(atom->mask[i] & particles_bit)) return;
+  double *last = last_distances->astore[i];
+  last[0] = static_cast<double>(update->ntimestep) + 1.0;
+  for (int b = 0; b < nbodies; ++b) {
+    const SurfaceContact &sc = contacts[ii * nbodies + b];
+    last[1 + b] = sc.found ? sc.s : std::numeric_limits<double>::infinity();
+  }
+}
+
+// Velocity of atom i relative to the nearest point of its contact sc (its nodes' velocities by that
+// point's weights).
+void PairCrushableContact::relative_velocity(int i, const SurfaceContact &sc, double *u) const
 {
   double **v = atom->v;
-  double speed = 0.0;
   for (int d = 0; d < 3; ++d) {
     double vq = 0.0;
     for (int k = 0; k < 4; ++k) vq += sc.w[k] * v[sc.node[k]][d];
-    speed += (v[i][d] - vq) * sc.n[d];
+    u[d] = v[i][d] - vq;
   }
+}
+
+double PairCrushableContact::relative_speed(int i, const SurfaceContact &sc) const
+{
+  double u[3];
+  relative_velocity(i, sc, u);
+  return std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+}
+
+// Speed of atom i along the normal of its contact sc, relative to the nearest point of the face;
+// negative when closing.
+double PairCrushableContact::normal_speed(int i, const SurfaceContact &sc) const
+{
+  double u[3];
+  relative_velocity(i, sc, u);
+  double speed = 0.0;
+  for (int d = 0; d < 3; ++d) speed += u[d] * sc.n[d];
   return speed;
 }
 
@@ -857,7 +939,7 @@ void PairCrushableContact::compute(int eflag, int vflag)
     set_contact_radii();
     gather_radii();
   }
-
+  hold_surface_jumps(update->setupflag == 0);
 
   double **x = atom->x, **v = atom->v;
   const double skin = neighbor->skin;

@@ -66,8 +66,19 @@ class PairCrushableContact : public Pair, public CrushableConversionListener {
   // pvector (compute pair crushable/contact), cumulative on this rank: seconds in compute(),
   // pinball pairs examined, particle - element face tests, the contact energy the conversions
   // released (J), contacts a conversion would have pressed deeper (hold_contact_energy) and the
-  // energy that would have made (J)
-  enum Counter { kSeconds, kPinballPairs, kFaceTests, kReleasedEnergy, kHeldContacts, kHeldEnergy, kCounters };
+  // energy that would have made (J), jumps of a particle's signed distance that changed its energy
+  // (hold_surface_jumps) and the contact energy the falling ones released (J)
+  enum Counter {
+    kSeconds,
+    kPinballPairs,
+    kFaceTests,
+    kReleasedEnergy,
+    kHeldContacts,
+    kHeldEnergy,
+    kSurfaceJumps,
+    kJumpReleasedEnergy,
+    kCounters
+  };
 
 
   void allocate();
@@ -89,6 +100,12 @@ class PairCrushableContact : public Pair, public CrushableConversionListener {
   double node_energy_at(int i, int b, bool found, double s) const;
   void settle_node_offset(int ii, bool relax, bool only_fresh_elements);
   double hold_contact_energy(int ii, double before);
+  // each local particle's signed distances to the bodies' surfaces at the last forces (column 0:
+  // 1 + that step, 0 if none; 1 + b: body b, +inf where none was found); they migrate with it
+  std::string distances_id;
+  class FixStoreAtom *last_distances = nullptr;
+  void hold_surface_jumps(bool check);
+  void record_surface_distances(int ii);
   void relax_surface_offset(int i, double r);
   // where particle i's contact with the surfaces begins: its contact radius plus its offset
   double contact_reach(int i) const { return radius[i] + elements->particle_surface_offset(i); }
@@ -113,7 +130,9 @@ class PairCrushableContact : public Pair, public CrushableConversionListener {
     int node[4] = {0, 0, 0, 0};
   };
   std::vector<SurfaceContact> contacts;    // per list entry ii and body: ii * nbodies + b
+  void relative_velocity(int i, const SurfaceContact &sc, double *u) const;
   double normal_speed(int i, const SurfaceContact &sc) const;
+  double relative_speed(int i, const SurfaceContact &sc) const;
   void find_surface_contacts(int ii);
   double surface_energy_of(int ii) const;
   std::vector<int> offered;                // scratch: the elements offered to the surfaces

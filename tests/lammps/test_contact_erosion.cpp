@@ -367,8 +367,10 @@ void ContactErosion::perforate_thin_plate(const std::string &bodies)
   }
   EXPECT_LE(fall, 1e-12 * previous) << "a step's conversions made contact energy";
   std::printf("[ perforate] %.4f J of contact energy released by the conversions (largest fall in a step %.3g J); "
-              "%g contacts held at their energy, which would have made %.3g J\n",
-              previous, fall, equal_variable("c_contact[5]"), equal_variable("c_contact[6]"));
+              "%g contacts held at their energy, which would have made %.3g J; %g jumps of a nearest face, "
+              "which released %.3g J\n",
+              previous, fall, equal_variable("c_contact[5]"), equal_variable("c_contact[6]"),
+              equal_variable("c_contact[7]"), equal_variable("c_contact[8]"));
   const double vx = equal_variable("vcm(ball,x)");
   EXPECT_TRUE(std::isfinite(vx));
   EXPECT_LT(vx, 1000.0);
