@@ -603,7 +603,10 @@ void PairCrushableContact::conversions_done()
     // a node newly on the surface, or one that a newly exposed face holds, starts at its clearance
     if (is_node(i)) settle_node_offset(ii, false, true);
     const double before = elements->surface_contact_energy(i);
-    released += before - hold_contact_energy(ii, before);
+    // what it holds against the changed surface: the energy a jump next step would keep
+    const double after = hold_contact_energy(ii, before);
+    released += before - after;
+    elements->surface_contact_energy(i) = after;
     record_surface_distances(ii);    // the changed surface's distances: no jump next step
   }
   elements->add_conversion_energy(released);
