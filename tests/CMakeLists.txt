@@ -199,40 +199,34 @@ set_tests_properties(example_crushing_hjc PROPERTIES
 # balance below 5e-3 (volumetric nodal; in.taylor_bar, doc/taylor_bar.md)
 crushable_example(taylor_bar taylor_bar/taylor_bar.geo taylor_bar/in.taylor_bar taylor_bar.msh
   "taylor: differences from the experiment: Lf [-0-9.]+%, Df [-0-9.]+%")
-# Johnson and Cook's third test, 343 m/s on an 8.1 mm cylinder, with fracture: it runs to the end (failed
-# elements convert) and the energy balance stays below 2e-3 (its Lf, 13% short, is reported, not checked:
-# doc/taylor_bar.md), on 2 ranks
-add_test(NAME gmsh_taylor_bar_343 COMMAND ${GMSH_PROGRAM} -3 ${EXAMPLES}/taylor_bar/taylor_bar.geo -setnumber L0 0.0081
-         -o ${TEST_BINARY_DATA}/taylor_bar_343.msh -v 2)
-set_tests_properties(gmsh_taylor_bar_343 PROPERTIES FIXTURES_SETUP mesh_taylor_bar_343)
-add_test(NAME example_taylor_bar_343_mpi2
-         COMMAND ${MPIEXEC_EXECUTABLE} ${MPI_ROOT_FLAGS} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2
-                 ${CMAKE_BINARY_DIR}/bin/lmp -in ${EXAMPLES}/taylor_bar/in.taylor_bar -var mesh taylor_bar_343.msh
-                 -var v0 343 -var L0 0.0081 -var Lf_exp 6.54 -var Df_exp 12.00 -var Wf_exp 9.50 -var contact no
-                 -var energy_bound 2.0e-3 -log none -echo none
-         WORKING_DIRECTORY ${TEST_BINARY_DATA})
-set_tests_properties(example_taylor_bar_343_mpi2 PROPERTIES
-  FIXTURES_REQUIRED mesh_taylor_bar_343
-  ENVIRONMENT "OMP_NUM_THREADS=1"
-  PASS_REGULAR_EXPRESSION "taylor: elements converted to particles \\(failed, flattened\\) [1-9][0-9]*, .*energy balance error"
-  FAIL_REGULAR_EXPRESSION "ERROR|ENERGY CHECK FAILED")
-# Johnson and Cook's second test, 282 m/s on a 12.7 mm cylinder, with the particles in contact with the
+# NAME L0 RUN ARGS...: Johnson and Cook's Taylor test on a cylinder of length L0 (its own mesh), run by
+# RUN (the lmp command, with mpirun for 2 ranks) with in.taylor_bar's ARGS: it runs to the end (failed
+# elements convert) and the energy balance stays below 2e-3; Lf and Df are reported, not checked
+function(taylor_test name length)
+  add_test(NAME gmsh_taylor_bar_${name} COMMAND ${GMSH_PROGRAM} -3 ${EXAMPLES}/taylor_bar/taylor_bar.geo
+           -setnumber L0 ${length} -o ${TEST_BINARY_DATA}/taylor_bar_${name}.msh -v 2)
+  set_tests_properties(gmsh_taylor_bar_${name} PROPERTIES FIXTURES_SETUP mesh_taylor_bar_${name})
+  add_test(NAME example_taylor_bar_${name}
+           COMMAND ${ARGN} -in ${EXAMPLES}/taylor_bar/in.taylor_bar -var mesh taylor_bar_${name}.msh -var L0 ${length}
+                   -var energy_bound 2.0e-3 -log none -echo none
+           WORKING_DIRECTORY ${TEST_BINARY_DATA})
+  set_tests_properties(example_taylor_bar_${name} PROPERTIES
+    FIXTURES_REQUIRED mesh_taylor_bar_${name}
+    ENVIRONMENT "OMP_NUM_THREADS=1"
+    PASS_REGULAR_EXPRESSION "taylor: elements converted to particles \\(failed, flattened\\) [1-9][0-9]*, .*energy balance error"
+    FAIL_REGULAR_EXPRESSION "ERROR|ENERGY CHECK FAILED")
+endfunction()
+# the third test, 343 m/s on an 8.1 mm cylinder, with fracture, on 2 ranks (its Lf, 13% short:
+# doc/taylor_bar.md)
+taylor_test(343_mpi2 0.0081
+  ${MPIEXEC_EXECUTABLE} ${MPI_ROOT_FLAGS} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2 ${CMAKE_BINARY_DIR}/bin/lmp
+  -var v0 343 -var Lf_exp 6.54 -var Df_exp 12.00 -var Wf_exp 9.50 -var contact no)
+# the second test, 282 m/s on a 12.7 mm cylinder, one rank, with the particles in contact with the
 # cylinder: its foot's rim folds onto itself, and a particle between the sheets sees its nearest face
 # jump across the fold; held at its energy (pair crushable/contact), the balance ends at 1.3e-3,
-# without the hold at 0.19 (doc/taylor_bar.md). One rank; Lf and Df are reported, not checked.
-add_test(NAME gmsh_taylor_bar_282 COMMAND ${GMSH_PROGRAM} -3 ${EXAMPLES}/taylor_bar/taylor_bar.geo -setnumber L0 0.0127
-         -o ${TEST_BINARY_DATA}/taylor_bar_282.msh -v 2)
-set_tests_properties(gmsh_taylor_bar_282 PROPERTIES FIXTURES_SETUP mesh_taylor_bar_282)
-add_test(NAME example_taylor_bar_282_contact_serial
-         COMMAND ${CMAKE_BINARY_DIR}/bin/lmp -in ${EXAMPLES}/taylor_bar/in.taylor_bar -var mesh taylor_bar_282.msh
-                 -var v0 282 -var L0 0.0127 -var Lf_exp 10.71 -var Df_exp 10.40 -var Wf_exp 8.70 -var contact yes
-                 -var energy_bound 2.0e-3 -log none -echo none
-         WORKING_DIRECTORY ${TEST_BINARY_DATA})
-set_tests_properties(example_taylor_bar_282_contact_serial PROPERTIES
-  FIXTURES_REQUIRED mesh_taylor_bar_282
-  ENVIRONMENT "OMP_NUM_THREADS=1"
-  PASS_REGULAR_EXPRESSION "taylor: elements converted to particles \\(failed, flattened\\) [1-9][0-9]*, .*energy balance error"
-  FAIL_REGULAR_EXPRESSION "ERROR|ENERGY CHECK FAILED")
+# without the hold at 0.19 (doc/taylor_bar.md)
+taylor_test(282_contact_serial 0.0127 ${CMAKE_BINARY_DIR}/bin/lmp
+  -var v0 282 -var Lf_exp 10.71 -var Df_exp 10.40 -var Wf_exp 8.70 -var contact yes)
 
 # the template scene a user copies (examples/template, doc/template_scene.md) with its defaults, on
 # 1 and 2 ranks (own file names, as they run side by side), then the post-processing it names, the
